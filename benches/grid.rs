@@ -12,7 +12,7 @@ use std::sync::Arc;
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
 use gonio::Sampler;
-use gonio::illuminance::Pose;
+use gonio::geometry::Pose;
 use gonio::illuminance::{AxisRange, Luminaire, Plane, illuminance_on_plane_into};
 use gonio::synth::{HorizontalRange, Layout, from_fn};
 

@@ -334,7 +334,7 @@ fn standard_room<'a>(
                 lums.push(gonio::rating::ugr::PosedLuminaire {
                     sampler,
                     area,
-                    pose: gonio::illuminance::Pose::new(pos, rotation_deg, 0.0),
+                    pose: gonio::geometry::Pose::new(pos, rotation_deg, 0.0),
                     multiplier: 1.0,
                 });
             }
@@ -398,7 +398,7 @@ fn flat_panel_1000_cd() -> gonio::Photometry {
 #[test]
 fn one_luminaire_straight_ahead_by_hand() {
     use glam::DVec3;
-    use gonio::illuminance::Pose;
+    use gonio::geometry::Pose;
     use gonio::rating::luminance::LuminousArea;
     use gonio::rating::ugr::{PosedLuminaire, ugr_at_observer};
 
@@ -485,7 +485,7 @@ fn a_declared_standard_room_gives_the_tables_background() {
 #[test]
 fn observer_backgrounds_refuse_what_cie_190_does_not_cover() {
     use glam::DVec3;
-    use gonio::illuminance::Pose;
+    use gonio::geometry::Pose;
     use gonio::rating::luminance::LuminousArea;
     use gonio::rating::ugr::{Background, PosedLuminaire, Room, observer_ugr};
 

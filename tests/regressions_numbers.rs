@@ -235,7 +235,7 @@ fn a_single_vertical_angle_is_dark_everywhere() {
     assert_eq!(s.total_lumens_interpolant(), 0.0);
     assert_eq!(s.intensity_cgamma(0.0, 0.0), 0.0);
     assert_eq!(s.intensity_cgamma(0.0, 30.0), 0.0);
-    let pose = gonio::illuminance::Pose::new(glam::DVec3::new(0.0, 0.0, 3.0), 0.0, 0.0);
+    let pose = gonio::geometry::Pose::new(glam::DVec3::new(0.0, 0.0, 3.0), 0.0, 0.0);
     let lum = [gonio::illuminance::Luminaire::new(s.clone(), pose)];
     let e = gonio::illuminance::illuminance_at(&lum, glam::DVec3::ZERO, glam::DVec3::Z);
     assert_eq!(e.lux, 0.0, "the floor is dark, as the 0 lm says");

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glam::DVec3;
+use gonio::geometry::Pose;
 use gonio::illuminance::{
-    Arrangement, CONTRIBUTION_RANGE_MH, EYE_HEIGHT_METRES, Luminaire, Pose, RTable, Road, RoadSpec,
+    Arrangement, CONTRIBUTION_RANGE_MH, EYE_HEIGHT_METRES, Luminaire, RTable, Road, RoadSpec,
     SCREENING_ANGLE_DEG, illuminance_transverse_positions, longitudinal_count,
     longitudinal_positions, luminance_transverse_positions, threshold_increment_percent,
     transverse_count,

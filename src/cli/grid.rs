@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context as _, bail};
 use glam::DVec3;
-use gonio::illuminance::Pose;
+use gonio::geometry::Pose;
 use gonio::illuminance::{AxisRange, GridReport, Luminaire, Plane};
 use gonio::sample::Sampler;
 use gonio::units::IlluminanceUnit;

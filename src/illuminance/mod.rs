@@ -19,7 +19,8 @@
 //! use std::f64::consts::PI;
 //! use glam::DVec3;
 //! use gonio::illuminance::illuminance_at;
-//! use gonio::illuminance::{Luminaire, Pose};
+//! use gonio::geometry::Pose;
+//! use gonio::illuminance::Luminaire;
 //!
 //! // A 1000 lm isotropic source 2 m above the floor: E = Φ/(4π h²) below it.
 //! let iso = |_: DVec3| 1000.0 / (4.0 * PI);
@@ -79,9 +80,9 @@ mod stats;
 #[cfg(feature = "scene")]
 mod toml_doc;
 
+use crate::geometry::Pose;
 use plane::fraction;
 pub use plane::{AxisRange, MAX_PLANE_POINTS, MAX_POINTS_PER_AXIS, MIN_PLANE_AREA_M2, Plane};
-pub use pose::{MIN_QUATERNION_NORM, Pose};
 #[cfg(feature = "scene")]
 pub(crate) use report::KeyedPoint;
 pub use report::{GridPoint, GridReport};

@@ -219,7 +219,7 @@ impl Plane {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::illuminance::Pose;
+    use crate::geometry::Pose;
     use crate::illuminance::{Luminaire, illuminance_on_plane_into};
 
     #[test]

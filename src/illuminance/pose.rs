@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 
-pub use crate::geometry::{MIN_QUATERNION_NORM, Pose};
+use crate::geometry::Pose;
 use crate::model::TiltGeometry;
 
 impl Pose {

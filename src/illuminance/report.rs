@@ -132,8 +132,8 @@ impl Serialize for GridReport {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Pose;
     use crate::illuminance::AxisRange;
-    use crate::illuminance::Pose;
     use glam::DVec3;
     use std::f64::consts::PI;
 

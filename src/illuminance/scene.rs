@@ -77,7 +77,7 @@ use toml::Spanned;
 use super::toml_doc::{LineIndex, TomlDoc};
 use crate::error::{Error, Result};
 use crate::format::csv_field;
-use crate::illuminance::Pose;
+use crate::geometry::Pose;
 use crate::illuminance::{
     IntensityDistribution, KeyedPoint, Luminaire, MAX_POINTS_PER_AXIS, Plane, Stats,
     illuminance_on_plane,

@@ -367,7 +367,8 @@ impl Photometry {
         y: (f64, f64, usize),
         units: &str,
     ) -> PyResult<Py<PyAny>> {
-        use core::illuminance::{AxisRange, GridReport, Luminaire, Plane, Pose};
+        use core::geometry::Pose;
+        use core::illuminance::{AxisRange, GridReport, Luminaire, Plane};
         if !height.is_finite() || height <= 0.0 {
             return Err(GonioError::new_err(
                 "height must be a positive number of metres",
