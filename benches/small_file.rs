@@ -75,7 +75,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| gonio::rating::spacing::spacing_criterion_of(black_box(&sampler)))
     });
     g.bench_function("part: rating::direct_ratios", |b| {
-        b.iter(|| gonio::rating::direct_ratio::direct_ratios(black_box(&p)))
+        b.iter(|| gonio::metrics::direct_ratios(black_box(&p)))
     });
     g.bench_function("part: rating::roadway_class", |b| {
         b.iter(|| gonio::rating::roadway::roadway_class(black_box(&p)))

@@ -364,7 +364,7 @@ impl Summary {
             ugr_4h8h: crate::rating::ugr::ugr_4h8h(p).ok(),
             spacing_criterion: crate::rating::spacing::spacing_criterion_of(&sampler),
             cu_table: crate::rating::cu::cu_table(p).ok(),
-            direct_ratios: crate::rating::direct_ratio::direct_ratios(p).ok(),
+            direct_ratios: crate::metrics::direct_ratios(p).ok(),
             roadway_class,
             warnings,
         }

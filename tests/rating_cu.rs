@@ -4,11 +4,12 @@
 //! (skipped with a notice when absent, unless `GONIO_REQUIRE_CORPUS=1`).
 
 use gonio::Photometry;
-use gonio::model::{Header, LampLumens, PhotometricType};
-use gonio::rating::cu::{
-    self, CuOptions, CuTable, Reference, STANDARD_COLUMNS, cu_table, cu_table_with, zone_fluxes,
+use gonio::metrics::{
+    FluxReference, ROOM_INDICES, ZONAL_MULTIPLIER_A, ZONAL_MULTIPLIER_B, direct_ratios, zone_fluxes,
 };
-use gonio::rating::direct_ratio::{self, DECLARED_TOLERANCE, ROOM_INDICES, direct_ratios};
+use gonio::model::{Header, LampLumens, PhotometricType};
+use gonio::rating::cu::{CuOptions, CuTable, STANDARD_COLUMNS, cu_table, cu_table_with};
+use gonio::rating::direct_ratio::{self, DECLARED_TOLERANCE};
 use gonio::rating::spacing::spacing_criterion;
 use gonio::synth::{self, HorizontalRange, Layout};
 use std::path::PathBuf;
@@ -103,8 +104,7 @@ fn all_down_at_zero_reflectances_is_the_direct_ratio() {
     for row in &t.rows {
         let want: f64 = (0..9)
             .map(|n| {
-                share(n)
-                    * (-cu::ZONAL_MULTIPLIER_A[n] * row.rcr.powf(cu::ZONAL_MULTIPLIER_B[n])).exp()
+                share(n) * (-ZONAL_MULTIPLIER_A[n] * row.rcr.powf(ZONAL_MULTIPLIER_B[n])).exp()
             })
             .sum();
         assert_within(
@@ -164,8 +164,8 @@ fn relative_and_absolute_references() {
     .unwrap();
     let absolute = synth::from_fn(&layout, f).unwrap();
     let (a, b) = (cu_table(&rated).unwrap(), cu_table(&absolute).unwrap());
-    assert_eq!(a.fluxes.reference, Reference::Lamp);
-    assert_eq!(b.fluxes.reference, Reference::Luminaire);
+    assert_eq!(a.fluxes.reference, FluxReference::Lamp);
+    assert_eq!(b.fluxes.reference, FluxReference::Luminaire);
     assert_within(b.fluxes.reference_lumens, 1000.0, 1e-9, "luminaire lumens");
     for (ra, rb) in a.rows.iter().zip(&b.rows) {
         for (x, y) in ra.percent_exact.iter().zip(&rb.percent_exact) {

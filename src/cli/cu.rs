@@ -6,7 +6,8 @@ use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use gonio::rating::cu::{CuOptions, CuTable, Reference, cu_table_with};
+use gonio::metrics::FluxReference;
+use gonio::rating::cu::{CuOptions, CuTable, cu_table_with};
 
 /// How `gonio cu` prints its tables.
 #[derive(Debug, Clone, Copy, Default, clap::ValueEnum)]
@@ -127,8 +128,8 @@ fn csv_field(text: &str) -> String {
 /// per RCR; the ceiling groups are set apart by two spaces.
 fn write_sheet(out: &mut impl std::io::Write, file: &str, t: &CuTable) -> std::io::Result<()> {
     let of = match t.fluxes.reference {
-        Reference::Lamp => "lamp lumens",
-        Reference::Luminaire => "luminaire lumens (absolute photometry)",
+        FluxReference::Lamp => "lamp lumens",
+        FluxReference::Luminaire => "luminaire lumens (absolute photometry)",
     };
     writeln!(out, "file  {file}")?;
     writeln!(

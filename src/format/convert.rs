@@ -388,7 +388,7 @@ fn with_direct_ratios(p: &Photometry) -> Photometry {
 /// The ten direct ratios of `p`, to the three decimals EULUMDAT files give
 /// them; `None` for a dark table (no flux to share out).
 fn computed_direct_ratios(p: &Photometry) -> Option<[f64; 10]> {
-    crate::rating::direct_ratio::direct_ratios(p)
+    crate::metrics::direct_ratios(p)
         .ok()
         .map(|r| r.map(|x| (x * 1000.0).round() / 1000.0))
 }

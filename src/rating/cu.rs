@@ -16,13 +16,14 @@
 //!
 //! 1. **Zonal fluxes.** Φ₁ … Φ₉ are the luminaire's lumens in the nine
 //!    downward 10° zones of γ (0–10°, …, 80–90°), by the industry zonal
-//!    method of [`crate::metrics`] ([`zone_lumens`]); Φ_down = ΣΦ_N and Φ_up is
+//!    method of [`crate::metrics`] ([`zone_fluxes`]); Φ_down = ΣΦ_N and Φ_up is
 //!    the zone 90–180°. D = Φ_down/Φ_ref and U = Φ_up/Φ_ref, where Φ_ref is
 //!    the rated lamp lumens, or, for absolute photometry (no lamp lumens),
-//!    the luminaire's own flux ([`total_lumens`]), so that the CU is a share
+//!    the luminaire's own flux ([`crate::metrics::total_lumens`]), so that the CU is a share
 //!    of the luminaire lumens there.
 //! 2. **Direct ratio.** Each zone's flux reaches the work plane directly in
-//!    the proportion K_N = exp(−A_N·RCR^B_N) (the IES zonal multipliers), with
+//!    the proportion K_N = exp(−A_N·RCR^B_N) (the IES zonal multipliers,
+//!    [`crate::metrics::zonal_direct_ratio`]), with
 //!    A = 0, .041, .070, .100, .136, .190, .315, .640, 2.10 and B = 0, .98,
 //!    1.05, 1.12, 1.16, 1.25, 1.25, 1.25, .80 for zones 1 … 9. The direct
 //!    ratio is DR = ΣK_N·Φ_N / Φ_down (1 at RCR 0, where there are no walls).
@@ -63,26 +64,12 @@
 //!
 //! # Types B and A
 //!
-//! Their tables have no γ. They are first resampled through the
-//! [`Sampler`] (bilinear) into a type C table, γ every
-//! [`RESAMPLE_GAMMA_STEP_DEG`] and C every [`RESAMPLE_C_STEP_DEG`] over the
-//! whole turn, and that table's 10° zones are integrated by the same zonal
-//! method. The fine grid keeps the resampling error far below the table's
-//! rounding.
+//! Their tables have no γ: [`zone_fluxes`] resamples them into a type C
+//! table first (see [`crate::metrics`], *zonal cavity*).
 
 use crate::error::{Error, Result};
-use crate::metrics::total_lumens;
-use crate::metrics::zone_lumens;
-use crate::model::{PhotometricType, Photometry};
-use crate::sample::Sampler;
-use crate::synth::{self, HorizontalRange, Layout};
-
-/// The IES zonal multiplier constants A_N of the zones 0–10° … 80–90°.
-pub const ZONAL_MULTIPLIER_A: [f64; 9] =
-    [0.0, 0.041, 0.070, 0.100, 0.136, 0.190, 0.315, 0.640, 2.10];
-
-/// The IES zonal multiplier exponents B_N of the zones 0–10° … 80–90°.
-pub const ZONAL_MULTIPLIER_B: [f64; 9] = [0.0, 0.98, 1.05, 1.12, 1.16, 1.25, 1.25, 1.25, 0.80];
+use crate::metrics::{ZoneFluxes, zone_fluxes};
+use crate::model::Photometry;
 
 /// The IES form factor f of the room cavity at RCR 1 … 10.
 pub const FORM_FACTOR: [f64; 10] = [
@@ -94,12 +81,6 @@ pub const MAX_RCR: f64 = 10.0;
 
 /// The effective floor cavity reflectance of a standard data sheet (20 %).
 pub const DEFAULT_FLOOR_CAVITY_REFLECTANCE: f64 = 0.20;
-
-/// The γ step (degrees) of the type C table a type B or A table is resampled into.
-pub const RESAMPLE_GAMMA_STEP_DEG: f64 = 0.5;
-
-/// The C step (degrees) of the type C table a type B or A table is resampled into.
-pub const RESAMPLE_C_STEP_DEG: f64 = 1.0;
 
 /// One column of a CU table: the effective ceiling cavity and wall
 /// reflectances, as fractions 0–1.
@@ -177,54 +158,6 @@ impl Default for CuOptions {
     }
 }
 
-/// What the percentages of a CU table are relative to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-pub enum Reference {
-    /// The rated lamp lumens (relative photometry).
-    Lamp,
-    /// The luminaire's own flux (absolute photometry: no lamp lumens).
-    Luminaire,
-}
-
-/// The fluxes a CU table is built on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct ZoneFluxes {
-    /// Lumens in the downward 10° zones of γ 0–10°, 10–20°, …, 80–90°.
-    pub zone_lumens: [f64; 9],
-    /// Downward flux Φ_down: the sum of [`zone_lumens`](Self::zone_lumens).
-    pub downward_lumens: f64,
-    /// Upward flux Φ_up (γ 90–180°), lumens.
-    pub upward_lumens: f64,
-    /// The lumens the shares are relative to, Φ_ref.
-    pub reference_lumens: f64,
-    /// Whether Φ_ref is the lamp or the luminaire flux.
-    pub reference: Reference,
-}
-
-impl ZoneFluxes {
-    /// D = Φ_down/Φ_ref.
-    #[must_use]
-    pub fn downward_share(&self) -> f64 {
-        self.downward_lumens / self.reference_lumens
-    }
-
-    /// U = Φ_up/Φ_ref.
-    #[must_use]
-    pub fn upward_share(&self) -> f64 {
-        self.upward_lumens / self.reference_lumens
-    }
-
-    /// The IES direct ratio at this RCR (see [`zonal_direct_ratio`]); `None`
-    /// when nothing goes down.
-    #[must_use]
-    pub fn direct_ratio(&self, rcr: f64) -> Option<f64> {
-        zonal_direct_ratio(&self.zone_lumens, rcr)
-    }
-}
-
 /// One row of a CU table.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -267,77 +200,6 @@ impl CuTable {
             .iter()
             .position(|c| c.ceiling_cavity == ceiling_cavity && c.wall == wall)
     }
-}
-
-/// The fluxes a CU table is built on: the nine downward 10° zones by the
-/// zonal method, the upward flux and the reference lumens (module docs).
-///
-/// Type B and A tables are resampled into type C first. Refuses a table that
-/// is dark (no reference lumens) with [`Error::Argument`]. Allocates only for
-/// types B and A.
-pub fn zone_fluxes(p: &Photometry) -> Result<ZoneFluxes> {
-    let resampled;
-    let c = if p.photometric_type() == PhotometricType::C {
-        p
-    } else {
-        resampled = as_type_c(p)?;
-        &resampled
-    };
-    let mut zone = [0.0; 9];
-    for (n, z) in zone.iter_mut().enumerate() {
-        let from = 10.0 * n as f64;
-        *z = zone_lumens(c, from, from + 10.0)?;
-    }
-    let downward_lumens = zone.iter().sum();
-    let upward_lumens = zone_lumens(c, 90.0, 180.0)?;
-    let (reference_lumens, reference) = match p.lamp_lumens() {
-        Some(lamp) if !p.is_absolute() => (lamp, Reference::Lamp),
-        _ => (total_lumens(p), Reference::Luminaire),
-    };
-    if !(reference_lumens.is_finite() && reference_lumens > 0.0) {
-        return Err(Error::Argument(
-            "no lumens to relate the coefficients of utilization to: the table is dark".into(),
-        ));
-    }
-    Ok(ZoneFluxes {
-        zone_lumens: zone,
-        downward_lumens,
-        upward_lumens,
-        reference_lumens,
-        reference,
-    })
-}
-
-/// A type B or A table resampled into type C over the whole sphere (absolute
-/// candela), γ every [`RESAMPLE_GAMMA_STEP_DEG`], C every
-/// [`RESAMPLE_C_STEP_DEG`].
-pub(crate) fn as_type_c(p: &Photometry) -> Result<Photometry> {
-    let sampler = Sampler::new(p);
-    let layout = Layout::uniform(
-        RESAMPLE_GAMMA_STEP_DEG,
-        HorizontalRange::FullOpen,
-        RESAMPLE_C_STEP_DEG,
-    )?;
-    synth::from_fn(&layout, |c, g| sampler.intensity_cgamma(c, g))
-}
-
-/// The IES direct ratio DR = ΣK_N·Φ_N / ΣΦ_N with the zonal multipliers
-/// K_N = exp(−A_N·RCR^B_N) ([`ZONAL_MULTIPLIER_A`], [`ZONAL_MULTIPLIER_B`]).
-///
-/// `zone_lumens` are the fluxes of the zones 0–10° … 80–90°. `None` when they
-/// add up to nothing or the RCR is negative or not finite.
-#[must_use]
-pub fn zonal_direct_ratio(zone_lumens: &[f64; 9], rcr: f64) -> Option<f64> {
-    let down: f64 = zone_lumens.iter().sum();
-    if !(down > 0.0 && down.is_finite() && rcr >= 0.0 && rcr.is_finite()) {
-        return None;
-    }
-    let direct: f64 = zone_lumens
-        .iter()
-        .zip(ZONAL_MULTIPLIER_A.iter().zip(&ZONAL_MULTIPLIER_B))
-        .map(|(phi, (a, b))| phi * (-a * rcr.powf(*b)).exp())
-        .sum();
-    Some(direct / down)
 }
 
 /// The continuous approximation of the form factor in IES LM-57,
@@ -462,6 +324,7 @@ pub fn cu_table_with(p: &Photometry, options: &CuOptions) -> Result<CuTable> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::metrics::zonal_direct_ratio;
 
     #[test]
     fn form_factor_is_the_table_at_integers_and_monotone_between() {

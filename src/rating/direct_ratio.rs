@@ -1,21 +1,8 @@
-//! The ten direct ratios of a EULUMDAT file: for the room indices
-//! k = 0.60 … 5.00, the share of the luminaire's flux that reaches the work
-//! plane directly (before any reflection).
-//!
-//! # Method
-//!
-//! The direct ratios are the IES zonal-multiplier direct ratios of the zonal
-//! cavity method ([`super::cu`]) at the room cavity ratio RCR = 5/k (the room
-//! index k = L·W/(h·(L + W)) and RCR = 5h(L + W)/(L·W) describe the same
-//! room cavity), taken as a share of the whole luminaire flux:
-//!
-//! DR(k) = Σ K_N(5/k)·Φ_N / (Φ_down + Φ_up),
-//!
-//! with Φ₁ … Φ₉ the lumens of the downward 10° zones (industry zonal method;
-//! types B and A resampled into type C first) and K_N = exp(−A_N·RCR^B_N) the
-//! IES zonal multipliers ([`super::cu::zonal_direct_ratio`]). A luminaire
-//! whose light all goes straight down has DR = 1 for every k; one whose light
-//! all goes up has DR = 0.
+//! The ten direct ratios a EULUMDAT file declares, checked against the ones
+//! gonio computes from its table ([`crate::metrics::direct_ratios`]: for the
+//! room indices k = 0.60 … 5.00, the share of the luminaire's flux that
+//! reaches the work plane directly, by the IES zonal multipliers at
+//! RCR = 5/k, as a share of the whole luminaire flux).
 //!
 //! *Why the whole flux:* the declared ratios of real files are relative to
 //! it, not to the downward flux: a corpus file with a downward fraction of
@@ -34,18 +21,14 @@
 //! ratios at k = 2, 3 and 4 (mostly within 0.01–0.03), but exist only for its
 //! 19 rooms
 //! (k = 1.0 … 4.8, one set per room shape), so not for k = 0.6, 0.8 or 5.
-//! The IES approximation here differs from the declared ratios by 0.02–0.09
+//! gonio's IES approximation differs from the declared ratios by 0.02–0.09
 //! on most corpus files (measured by the test
 //! `declared_direct_ratios_of_the_corpus` in `tests/rating_cu.rs`), and
 //! [`check_declared`] therefore warns only past [`DECLARED_TOLERANCE`].
 
-use crate::error::{Result, Warning, WarningCode};
+use crate::error::{Warning, WarningCode};
+use crate::metrics::{ROOM_INDICES, direct_ratios};
 use crate::model::{Header, Photometry};
-
-use super::cu::{ZoneFluxes, zonal_direct_ratio, zone_fluxes};
-
-/// The room indices k of the ten EULUMDAT direct ratios.
-pub const ROOM_INDICES: [f64; 10] = [0.60, 0.80, 1.00, 1.25, 1.50, 2.00, 2.50, 3.00, 4.00, 5.00];
 
 /// How far (absolute, in direct-ratio units 0–1) a declared ratio may be from
 /// the computed one before [`check_declared`] warns: the difference between
@@ -55,34 +38,6 @@ pub const DECLARED_TOLERANCE: f64 = 0.10;
 /// The EULUMDAT line of the first direct ratio after `lamp_sets` lamp sets.
 fn first_line(lamp_sets: usize) -> u32 {
     u32::try_from(26 + 6 * lamp_sets + 1).unwrap_or(u32::MAX)
-}
-
-/// The ten direct ratios from the zone fluxes of [`zone_fluxes`] (module
-/// docs); all 0 when no light goes down.
-#[must_use]
-pub fn direct_ratios_of(fluxes: &ZoneFluxes) -> [f64; 10] {
-    let total = fluxes.downward_lumens + fluxes.upward_lumens;
-    ROOM_INDICES.map(|k| {
-        zonal_direct_ratio(&fluxes.zone_lumens, 5.0 / k)
-            .map_or(0.0, |dr| dr * fluxes.downward_lumens / total)
-    })
-}
-
-/// The ten direct ratios of `p` for the room indices [`ROOM_INDICES`] (module
-/// docs); all 0 only when no light goes down.
-///
-/// Refuses a dark table with [`Error::Argument`](crate::error::Error::Argument).
-/// Allocates only for types B and A.
-///
-/// ```
-/// // A narrow spot: all of it in the first 10° zone, whose multiplier is 1.
-/// let p = gonio::synth::warn_spot(1000.0, 2000.0, 0.5)?;
-/// let dr = gonio::rating::direct_ratio::direct_ratios(&p)?;
-/// assert!(dr.iter().all(|&r| (r - 1.0).abs() < 1e-3), "{dr:?}");
-/// # Ok::<(), gonio::Error>(())
-/// ```
-pub fn direct_ratios(p: &Photometry) -> Result<[f64; 10]> {
-    Ok(direct_ratios_of(&zone_fluxes(p)?))
 }
 
 /// Declared against computed direct ratios of a EULUMDAT file.

@@ -11,7 +11,7 @@
 //! | [`luminance`] | the luminance table L(C, γ) = I / A_p |
 //! | [`cu`] | the coefficient-of-utilization table (IES zonal cavity method) |
 //! | [`spacing`] | the IES spacing criterion |
-//! | [`direct_ratio`] | the ten EULUMDAT direct ratios |
+//! | [`direct_ratio`] | the declared EULUMDAT direct ratios against the computed ones |
 //! | [`bug`] | the BUG rating (IES TM-15-11) and its zone lumens |
 //! | [`roadway`] | the IES roadway classification (type I–V, short/medium/long) |
 

@@ -128,6 +128,7 @@ mod batch;
 mod distribution;
 pub mod envmap;
 mod importance;
+mod resample;
 mod shaped;
 
 use crate::model::{PhotometricType, Photometry, Symmetry};
@@ -135,6 +136,7 @@ pub use baked::{BakedSampler, DEFAULT_BAKED_SIZE, MAX_BAKED_SIZE};
 pub use distribution::IntensityDistribution;
 use glam::{DVec3, Vec3};
 use importance::Distribution;
+pub use resample::{MAX_RESAMPLED_VALUES, resample_type_c};
 pub use shaped::{
     CookieGrid, SHAPED_FLUX_BANDS, SHAPED_FLUX_STEPS, Shaped, ShapingTerm, full_sphere_photometry,
     integrate_sphere, integrate_sphere_with_breaks, smoothstep,

@@ -231,7 +231,7 @@ fn info_shows_the_ratings_the_library_computes() {
         );
         let cu = gonio::rating::cu::cu_table(&p).ok();
         same(&v["cu_table"], &lib(serde_json::to_value(&cu)), name);
-        let dr = gonio::rating::direct_ratio::direct_ratios(&p).ok();
+        let dr = gonio::metrics::direct_ratios(&p).ok();
         same(&v["direct_ratios"], &lib(serde_json::to_value(dr)), name);
         let road = gonio::rating::roadway::roadway_class(&p).expect("road");
         match road {
