@@ -258,6 +258,11 @@ pub fn lambertian(lumens: f64, step_deg: f64) -> Result<Photometry> {
 /// scaled so that its zonal flux ([`total_lumens`](crate::metrics::total_lumens))
 /// is `lumens` to rounding.
 ///
+/// The scale comes from the zonal method's definition for one rotational
+/// plane, Φ = 2π Σ (I₁ + I₂)/2 · (cosγ₁ − cosγ₂), written out here rather
+/// than read from `metrics`, so that the flux tests on these spots check
+/// `total_lumens` against an independent sum instead of against itself.
+///
 /// The closed form I = Φ(s+1)/(2π)·cosˢγ integrates to Φ only in the limit
 /// of a fine grid: the zonal trapezoid overestimates a narrow beam (by 6 %
 /// at s = 200 on a 2.5° grid). So the table is normalised by its own zonal
@@ -295,7 +300,7 @@ pub fn warn_spot(lumens: f64, exponent: f64, step_deg: f64) -> Result<Photometry
         &description,
         |_, g| i0 * shape(g),
     )?;
-    let zonal = crate::metrics::total_lumens(&raw);
+    let zonal = one_plane_zonal_lumens(&raw);
     if !(zonal > 0.0 && zonal.is_finite()) {
         return Ok(raw);
     }
@@ -307,6 +312,19 @@ pub fn warn_spot(lumens: f64, exponent: f64, step_deg: f64) -> Result<Photometry
         &description,
         |_, g| i0 * k * shape(g),
     )
+}
+
+/// The zonal flux of a one-plane (rotational) table with candela scale 1:
+/// 2π Σ over the γ intervals of (I₁ + I₂)/2 · (cosγ₁ − cosγ₂).
+fn one_plane_zonal_lumens(p: &Photometry) -> f64 {
+    let gamma = p.vertical_angles();
+    let values = p.plane_values(0);
+    let band: f64 = gamma
+        .windows(2)
+        .zip(values.windows(2))
+        .map(|(g, i)| 0.5 * (i[0] + i[1]) * (g[0].to_radians().cos() - g[1].to_radians().cos()))
+        .sum();
+    2.0 * PI * band
 }
 
 /// How many table steps the half-maximum half angle of a [`warn_spot`] must
@@ -373,7 +391,7 @@ mod tests {
         let s = warn_spot(1000.0, 10.0, 5.0).unwrap();
         let closed = 1000.0 * 11.0 / (2.0 * PI);
         assert!((s.candela(0, 0) - closed).abs() < 0.015 * closed);
-        assert!((crate::metrics::total_lumens(&s) - 1000.0).abs() < 1e-9);
+        assert!((one_plane_zonal_lumens(&s) - 1000.0).abs() < 1e-9);
         let i = isotropic(4.0 * PI, 10.0).unwrap();
         assert!(i.candela_values().all(|v| (v - 1.0).abs() < 1e-12));
         let title = i.title().unwrap();

@@ -1241,25 +1241,16 @@ mod tests {
 
             #[test]
             fn synthesised_profiles_integrate_back(lm in 1.0f64..1e5, s in 0.0f64..30.0, step in 0.25f64..2.5) {
-                // Isotropic and Lambertian are linear in cosγ: exact. cosˢ: the
-                // trapezoid in cosγ errs by about s²·(step in rad)²/12 relative.
+                // Isotropic and Lambertian are linear in cosγ: exact. The Warn
+                // spot is scaled by synth's own one-plane zonal sum (written
+                // out there, not read from here), so it must integrate to its
+                // lumens to rounding as well.
                 let iso = total_lumens(&synth::isotropic(lm, step).unwrap());
                 prop_assert!(rel(iso, lm) < 1e-9, "isotropic {} vs {}", iso, lm);
                 let lam = total_lumens(&synth::lambertian(lm, step).unwrap());
                 prop_assert!(rel(lam, lm) < 1e-9, "Lambertian {} vs {}", lam, lm);
                 let spot = total_lumens(&synth::warn_spot(lm, s, step).unwrap());
-                let eps = warn_spot_rel_eps(s, step);
-                prop_assert!(rel(spot, lm) <= eps, "cos^{} at {}°: {} vs {}, eps {:e}", s, step, spot, lm, eps);
+                prop_assert!(rel(spot, lm) < 1e-9, "cos^{} at {}°: {} vs {}", s, step, spot, lm);
             }
         }
-
-    /// Step-dependent tolerance for a sampled cosˢ profile (relative).
-    ///
-    /// Two terms, each with a margin of 1.5: the curvature of cosˢ, which makes
-    /// the zonal trapezoid err by s·h²/6 (measured: 0.0063 for s = 20 at
-    /// 2.5°), and the kink of cosˢ at 90° for s < 1, ≈ |s − 1|·h^(s+1).
-    fn warn_spot_rel_eps(s: f64, step_deg: f64) -> f64 {
-        let h = step_deg.to_radians();
-        1e-9 + 1.5 * s * h * h / 6.0 + (s - 1.0).abs() * h.powf(s + 1.0)
-    }
 }
