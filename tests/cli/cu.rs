@@ -1,29 +1,16 @@
 //! `gonio cu`: the real binary on files written by the tests, its output
 //! checked against the library's tables and the RCR 0 closed form.
-#![cfg(feature = "cli")]
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use gonio::rating::cu::{STANDARD_COLUMNS, cu_table};
 use serde_json::Value;
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
+use crate::support::{Run, run};
 
+/// Runs `gonio ARGS` (the tests pass absolute paths).
 fn gonio(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_gonio"))
-        .args(args)
-        .output()
-        .expect("run gonio");
-    Run {
-        code: out.status.code(),
-        stdout: String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    }
+    run(Path::new(env!("CARGO_MANIFEST_DIR")), args)
 }
 
 /// An isotropic light (half up, half down) as IES and a Lambertian

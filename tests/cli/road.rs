@@ -1,68 +1,20 @@
 //! `gonio road`: the EN 13201-3 field of a TOML road in text, CSV and JSON,
 //! `-o FILE`, `--template`, and located errors.
-#![cfg(feature = "cli")]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
 
 use serde_json::Value;
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(dir: &Path, args: &[&str]) -> Run {
-    let Output {
-        status,
-        stdout,
-        stderr,
-    } = Command::new(env!("CARGO_BIN_EXE_gonio"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run gonio");
-    Run {
-        code: status.code(),
-        stdout: String::from_utf8(stdout).expect("utf-8 stdout"),
-        stderr: String::from_utf8(stderr).expect("utf-8 stderr"),
-    }
-}
-
-fn ok(dir: &Path, args: &[&str]) -> Run {
-    let r = run(dir, args);
-    assert_eq!(
-        r.code,
-        Some(0),
-        "gonio {args:?}:\n{}\n{}",
-        r.stdout,
-        r.stderr
-    );
-    r
-}
-
-/// Runs, expects failure, returns the first stderr line (which starts with `error:`).
-fn fails(dir: &Path, args: &[&str]) -> String {
-    let r = run(dir, args);
-    assert!(r.code.is_some_and(|c| c != 0), "gonio {args:?} should fail");
-    let line = r.stderr.lines().next().unwrap_or("").to_string();
-    assert!(line.starts_with("error:"), "{}", r.stderr);
-    line
-}
+use crate::support::{fails, fixtures, num, ok};
 
 /// A temporary folder with the road fixtures copied in.
 fn road_dir() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures");
+    let fixtures = fixtures();
     for f in ["road.toml", "road.ies", "road-r.csv"] {
         std::fs::copy(fixtures.join(f), dir.path().join(f)).unwrap();
     }
     dir
-}
-
-fn num(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("{key} in {v}"))
 }
 
 #[test]

@@ -1,50 +1,15 @@
 //! End-to-end tests of `gonio ugr` and `gonio luminance`: the real binary on
 //! files written in a temporary folder, output parsed and checked against the
 //! library and closed-form answers.
-#![cfg(feature = "cli")]
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use gonio::model::{Header, UnitsType};
 use gonio::rating::ugr::ugr_table;
 use gonio::synth::{self, HorizontalRange, Layout};
 use serde_json::Value;
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(dir: &Path, args: &[&str]) -> Run {
-    let Output {
-        status,
-        stdout,
-        stderr,
-    } = Command::new(env!("CARGO_BIN_EXE_gonio"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run gonio");
-    Run {
-        code: status.code(),
-        stdout: String::from_utf8(stdout).unwrap(),
-        stderr: String::from_utf8(stderr).unwrap(),
-    }
-}
-
-fn ok(dir: &Path, args: &[&str]) -> Run {
-    let r = run(dir, args);
-    assert_eq!(
-        r.code,
-        Some(0),
-        "gonio {args:?}:\n{}\n{}",
-        r.stdout,
-        r.stderr
-    );
-    r
-}
+use crate::support::{ok, run};
 
 /// A Lambertian disc of 0.3 m diameter, 1000 cd at the nadir, as IES and LDT.
 fn write_disc(dir: &Path) {

@@ -1,37 +1,20 @@
 //! The command line never loses an input, never blocks on a special file,
 //! never leaves temporary files behind, and checks its outputs before it
 //! writes the first one (issue 11). The real binary, in temporary folders.
-#![cfg(feature = "cli")]
 
 use std::io::{BufRead as _, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// Far longer than any of these runs takes; one that blocks never ends.
-const PATIENCE: Duration = Duration::from_secs(60);
+use crate::support::{Run, fixtures};
 
 fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fixtures")
-        .join(name)
+    fixtures().join(name)
 }
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-impl std::fmt::Debug for Run {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "exit {:?}\n--- stdout\n{}\n--- stderr\n{}",
-            self.code, self.stdout, self.stderr
-        )
-    }
-}
+/// Far longer than any of these runs takes; one that blocks never ends.
+const PATIENCE: Duration = Duration::from_secs(60);
 
 fn gonio(dir: &Path, args: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_gonio"));
@@ -39,7 +22,7 @@ fn gonio(dir: &Path, args: &[&str]) -> Command {
     c
 }
 
-/// Runs `gonio ARGS` in `dir`, killing it and failing the test if it takes
+/// Runs `gonio ARGS` in `dir` with stdin closed, killing it and failing the test if it takes
 /// longer than [`PATIENCE`] (a read blocked on a FIFO).
 fn run(dir: &Path, args: &[&str]) -> Run {
     let mut child = gonio(dir, args)

@@ -1,9 +1,7 @@
 //! `gonio bug`: the BUG rating of files on the command line, in text, CSV
 //! and JSON, checked against lights whose zones are known by construction.
-#![cfg(feature = "cli")]
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use gonio::Photometry;
 use gonio::format::WriteOptions;
@@ -11,40 +9,7 @@ use gonio::rating::bug::{BugZone, bug_zones};
 use gonio::synth::{HorizontalRange, Layout, from_fn};
 use serde_json::Value;
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(dir: &Path, args: &[&str]) -> Run {
-    let Output {
-        status,
-        stdout,
-        stderr,
-    } = Command::new(env!("CARGO_BIN_EXE_gonio"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run gonio");
-    Run {
-        code: status.code(),
-        stdout: String::from_utf8(stdout).expect("utf-8 stdout"),
-        stderr: String::from_utf8(stderr).expect("utf-8 stderr"),
-    }
-}
-
-fn ok(dir: &Path, args: &[&str]) -> Run {
-    let r = run(dir, args);
-    assert_eq!(
-        r.code,
-        Some(0),
-        "gonio {args:?}:\n{}\n{}",
-        r.stdout,
-        r.stderr
-    );
-    r
-}
+use crate::support::{ok, run};
 
 /// A light of `lumens` all in the back mid zone (C 182.5–357.5, γ 30–60),
 /// nodes every 2.5°, its interpolant zero on the zone's edges.
