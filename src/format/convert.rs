@@ -307,8 +307,8 @@ pub fn to_ldt(p: &Photometry) -> Result<Photometry> {
             Ityp::PointOther
         },
         isym,
-        dc: uniform_step(&c_angles).unwrap_or(0.0),
-        dg: uniform_step(p.vertical_angles()).unwrap_or(0.0),
+        dc: crate::format::ldt::uniform_step(&c_angles).unwrap_or(0.0),
+        dg: crate::format::ldt::uniform_step(p.vertical_angles()).unwrap_or(0.0),
         report_number: one_line(m.test_report),
         luminaire_name: one_line(m.luminaire),
         luminaire_number: one_line(m.catalogue_number),
@@ -410,18 +410,6 @@ fn full_circle(stored: &[f64], images: impl Fn(f64) -> [f64; 4]) -> Vec<f64> {
         all.pop();
     }
     all
-}
-
-/// The common step of evenly spaced angles, if they are.
-fn uniform_step(angles: &[f64]) -> Option<f64> {
-    if angles.len() < 2 {
-        return None;
-    }
-    let step = angles[1] - angles[0];
-    angles
-        .windows(2)
-        .all(|w| ((w[1] - w[0]) - step).abs() < 1e-6)
-        .then_some(step)
 }
 
 /// Resamples any photometry onto a type C grid (γ 0–180 every 1.25°, C

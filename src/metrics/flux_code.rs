@@ -7,7 +7,7 @@
 //! flux ÷ luminaire flux, the DFF) and N5 the LOR in per cent; absolute
 //! photometry, which has no lamp flux, has N5 = 100. That is how
 //! manufacturers declare it: a luminaire with LOR 54 % and all its light
-//! downward is `99 100 100 100 54` (DESIGN §6).
+//! downward is `99 100 100 100 54`.
 //!
 //! The cones are integrated like zonal lumens ([`crate::metrics`]), with I
 //! interpolated linearly in γ at the cone edge. A Lambertian distribution

@@ -37,7 +37,7 @@
 //! g(90°) = −I(0) < 0, so a root always exists when I(0) > 0. The first one
 //! going out from the nadir is bracketed by steps of
 //! [`BRACKET_STEP_DEG`] and refined by bisection on the [`Sampler`]'s
-//! bilinear interpolant to [`ANGLE_TOLERANCE_DEG`]. A dark nadir (I(0) = 0,
+//! bilinear interpolant to [`BISECTION_WIDTH_DEG`]. A dark nadir (I(0) = 0,
 //! e.g. a batwing with nothing straight down) has no criterion: `None`.
 //! I(0) is the mean of the half-planes' intensities at γ = 0.
 //!
@@ -50,7 +50,7 @@ use crate::sample::Sampler;
 pub const BRACKET_STEP_DEG: f64 = 0.25;
 
 /// Width (degrees) of the bracket at which bisection stops.
-pub const ANGLE_TOLERANCE_DEG: f64 = 1e-9;
+pub const BISECTION_WIDTH_DEG: f64 = 1e-9;
 
 /// The spacing criteria of a luminaire (spacing / mounting height).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,7 +92,7 @@ fn solve(sampler: &Sampler, c_deg: &[f64], m: f64) -> Option<f64> {
         t += BRACKET_STEP_DEG;
     }
     let mut hi = hi.unwrap_or(90.0);
-    while hi - lo > ANGLE_TOLERANCE_DEG {
+    while hi - lo > BISECTION_WIDTH_DEG {
         let mid = 0.5 * (lo + hi);
         if g(mid) > 0.0 {
             lo = mid;

@@ -516,7 +516,7 @@ fn check_ranges(
     horizontal: &[f64],
     warnings: &mut Vec<Warning>,
 ) -> Result<(), ParseErrorKind> {
-    const EPS: f64 = 1e-6;
+    const EPS: f64 = crate::model::ANGLE_TOLERANCE_DEG;
     let (v0, v1) = (vertical[0], vertical[vertical.len() - 1]);
     let (h0, h1) = (horizontal[0], horizontal[horizontal.len() - 1]);
     let outside = |what: &'static str, expected: &'static str, found: f64| {

@@ -136,23 +136,28 @@ pub const MAX_LAMP_SETS: usize = 20;
 /// Spacings Dc/Dg within this many degrees of the listed angles' spacing agree.
 pub const SPACING_TOLERANCE_DEG: f64 = 1e-4;
 
+/// Whether consecutive angles are all `step` apart, to [`SPACING_TOLERANCE_DEG`].
+fn spaced_by(angles: &[f64], step: f64) -> bool {
+    angles
+        .windows(2)
+        .all(|w| ((w[1] - w[0]) - step).abs() <= SPACING_TOLERANCE_DEG)
+}
+
+/// The common step of evenly spaced angles (to [`SPACING_TOLERANCE_DEG`]),
+/// the Dc or Dg a writer declares; `None` for uneven angles or fewer than two.
+pub(crate) fn uniform_step(angles: &[f64]) -> Option<f64> {
+    let step = angles.get(1)? - angles[0];
+    spaced_by(angles, step).then_some(step)
+}
+
 /// When a declared step (Dc, Dg; 0 = uneven) disagrees with the listed
 /// angles, the step the list has (0 when it is uneven); `None` when they
 /// agree (or there are fewer than two angles).
 pub(crate) fn disagreeing_step(declared: f64, angles: &[f64]) -> Option<f64> {
-    if declared == 0.0 || angles.len() < 2 {
+    if declared == 0.0 || angles.len() < 2 || spaced_by(angles, declared) {
         return None;
     }
-    let apart = |step: f64| {
-        angles
-            .windows(2)
-            .all(|w| ((w[1] - w[0]) - step).abs() <= SPACING_TOLERANCE_DEG)
-    };
-    if apart(declared) {
-        return None;
-    }
-    let first = angles[1] - angles[0];
-    Some(if apart(first) { first } else { 0.0 })
+    Some(uniform_step(angles).unwrap_or(0.0))
 }
 
 /// The number of planes Isym stores for Mc listed C angles, by the standard's
