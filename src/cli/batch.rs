@@ -378,21 +378,34 @@ fn write_json_row(out: &mut impl Write, columns: &[Column], r: &Row) -> std::io:
     write!(out, "}}")
 }
 
-fn progress_bar(len: usize) -> indicatif::ProgressBar {
+/// A progress bar on a terminal (hidden otherwise). The total is not known
+/// up front: folders are searched as the run goes.
+fn progress_bar() -> indicatif::ProgressBar {
     let progress = if std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::new(len as u64)
+        indicatif::ProgressBar::no_length()
     } else {
         indicatif::ProgressBar::hidden()
     };
     progress.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} files {elapsed}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template("{spinner} {pos} files {elapsed} ({per_sec})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );
     progress
 }
 
+/// The first chunk of jobs, or the error of a run that finds nothing in the
+/// folders it was given.
+fn first_chunk(walk: &mut inputs::Walk<'_>) -> anyhow::Result<Vec<inputs::Job>> {
+    // A chunk shorter than CHUNK ends the walk, so an empty one is all of it.
+    let chunk = walk.next_chunk(CHUNK);
+    match inputs::nothing_found(!chunk.is_empty(), walk.empty_folders()) {
+        Some(e) => Err(e),
+        None => Ok(chunk),
+    }
+}
+
 pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let jobs = inputs::collect_some(&args.inputs)?;
+    let mut walk = inputs::Walk::new(&args.inputs);
     let format = match args.format {
         BatchFormat::Csv => super::OutputFormat::Csv,
         BatchFormat::Json => super::OutputFormat::Json,
@@ -403,7 +416,7 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
                     "--columns chooses CSV and JSON columns; the Parquet catalogue has a fixed schema"
                 );
             }
-            return parquet::run(&args, &jobs);
+            return parquet::run(&args, walk);
         }
     };
     if args.output.is_some() || args.long_table.is_some() {
@@ -414,7 +427,8 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         None => COLUMNS[..DEFAULT_COLUMNS].iter().map(|(c, _)| *c).collect(),
     };
     let started = std::time::Instant::now();
-    let progress = progress_bar(jobs.len());
+    let mut chunk = first_chunk(&mut walk)?;
+    let progress = progress_bar();
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     match format {
         super::OutputFormat::Csv => {
@@ -427,7 +441,9 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut first_error = None;
     let mut first = true;
     let mut count = 0usize;
-    for chunk in jobs.chunks(CHUNK) {
+    let mut files = 0usize;
+    while !chunk.is_empty() {
+        files += chunk.len();
         let rows: Vec<Row> = chunk
             .par_iter()
             .flat_map_iter(|job| rows(job, &columns))
@@ -452,22 +468,23 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         out.flush()?;
         progress.inc(chunk.len() as u64);
+        chunk = walk.next_chunk(CHUNK);
     }
     if matches!(format, super::OutputFormat::Json) {
         writeln!(out, "\n]")?;
     }
     out.flush()?;
     progress.finish_and_clear();
+    inputs::warn_empty(walk.empty_folders());
     if super::verbose() {
         eprintln!(
-            "note: {count} rows from {} inputs in {:.1} ms",
-            jobs.len(),
+            "note: {count} rows from {files} inputs in {:.1} ms",
             started.elapsed().as_secs_f64() * 1e3
         );
     }
     if refused > 0 {
         let first = first_error.unwrap_or_default();
-        eprintln!("{}", super::refused_line(refused, jobs.len(), &first));
+        eprintln!("{}", super::refused_line(refused, files, &first));
         return Ok(ExitCode::FAILURE);
     }
     Ok(ExitCode::SUCCESS)
@@ -495,21 +512,8 @@ mod parquet {
         fn create(
             path: &Path,
             what: &str,
-            jobs: &[inputs::Job],
         ) -> anyhow::Result<(Output, std::io::BufWriter<std::fs::File>)> {
             crate::cli::check_output_path(path, what, Path::new(""))?;
-            if let Some(out) = crate::cli::file_identity(path) {
-                if let Some(job) = jobs
-                    .iter()
-                    .find(|j| crate::cli::file_identity(&j.path) == Some(out))
-                {
-                    anyhow::bail!(
-                        "{what} {} is the input file {}; write to another path",
-                        path.display(),
-                        job.path.display()
-                    );
-                }
-            }
             let name = path.file_name().unwrap_or_default().to_string_lossy();
             let tmp = path.with_file_name(format!(".{name}.{}.partial", std::process::id()));
             let file = std::fs::File::create(&tmp)
@@ -538,24 +542,62 @@ mod parquet {
         }
     }
 
-    pub(super) fn run(args: &super::Args, jobs: &[inputs::Job]) -> anyhow::Result<ExitCode> {
+    /// Refuses an input that is one of the outputs (`-o` or `--long-table`
+    /// naming a file that is also read), which the final rename would replace.
+    fn check_not_an_output(
+        job: &inputs::Job,
+        outputs: &[(&'static str, &Path, crate::cli::FileIdentity)],
+    ) -> anyhow::Result<()> {
+        if outputs.is_empty() {
+            return Ok(());
+        }
+        let input = crate::cli::file_identity(&job.path);
+        if let Some((what, path, _)) = outputs.iter().find(|o| input.as_ref() == Some(&o.2)) {
+            anyhow::bail!(
+                "{what} {} is the input file {}; write to another path",
+                path.display(),
+                job.path.display()
+            );
+        }
+        Ok(())
+    }
+
+    pub(super) fn run(args: &super::Args, mut walk: inputs::Walk<'_>) -> anyhow::Result<ExitCode> {
         let Some(output) = &args.output else {
             anyhow::bail!("--format parquet writes a file: give it with -o FILE");
         };
-        let (out, file) = Output::create(output, "-o", jobs)?;
+        let mut chunk = super::first_chunk(&mut walk)?;
+        // Outputs that exist already could be inputs too (checked per file,
+        // as the folders are searched).
+        let existing: Vec<(&'static str, &Path, crate::cli::FileIdentity)> = [
+            ("-o", Some(output.as_path())),
+            ("--long-table", args.long_table.as_deref()),
+        ]
+        .into_iter()
+        .filter_map(|(what, path)| {
+            let path = path?;
+            Some((what, path, crate::cli::file_identity(path)?))
+        })
+        .collect();
+        let (out, file) = Output::create(output, "-o")?;
         let mut writer = CatalogueWriter::new(file)?;
         let mut long = match &args.long_table {
             Some(path) => {
-                let (out, file) = Output::create(path, "--long-table", jobs)?;
+                let (out, file) = Output::create(path, "--long-table")?;
                 Some((out, LongTableWriter::new(file)?))
             }
             None => None,
         };
         let options = crate::cli::read_options();
-        let progress = super::progress_bar(jobs.len());
+        let progress = super::progress_bar();
         let mut refused = 0usize;
+        let mut files = 0usize;
         let mut first_error = None;
-        for chunk in jobs.chunks(CHUNK) {
+        while !chunk.is_empty() {
+            files += chunk.len();
+            for job in &chunk {
+                check_not_an_output(job, &existing)?;
+            }
             let rows: Vec<(Record, Option<gonio::Photometry>)> = chunk
                 .par_iter()
                 .map(|job| match job.problem {
@@ -577,15 +619,17 @@ mod parquet {
                 writer.push(record)?;
             }
             progress.inc(chunk.len() as u64);
+            chunk = walk.next_chunk(CHUNK);
         }
         out.commit(writer.finish()?)?;
         if let Some((out, long)) = long {
             out.commit(long.finish()?)?;
         }
         progress.finish_and_clear();
+        inputs::warn_empty(walk.empty_folders());
         if refused > 0 {
             let first = first_error.unwrap_or_default();
-            eprintln!("{}", crate::cli::refused_line(refused, jobs.len(), &first));
+            eprintln!("{}", crate::cli::refused_line(refused, files, &first));
             return Ok(ExitCode::FAILURE);
         }
         Ok(ExitCode::SUCCESS)

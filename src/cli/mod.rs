@@ -423,17 +423,25 @@ pub(crate) fn check_out_dir(dir: &std::path::Path) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// What tells files apart ([`file_identity`]): device and inode on Unix.
+#[cfg(unix)]
+pub(crate) type FileIdentity = (u64, u64);
+
+/// What tells files apart ([`file_identity`]): the canonical path.
+#[cfg(not(unix))]
+pub(crate) type FileIdentity = std::path::PathBuf;
+
 /// Which file a path is, following links: device and inode on Unix, the
 /// canonical path elsewhere. `None` when nothing is there.
 #[cfg(unix)]
-pub(crate) fn file_identity(path: &std::path::Path) -> Option<(u64, u64)> {
+pub(crate) fn file_identity(path: &std::path::Path) -> Option<FileIdentity> {
     use std::os::unix::fs::MetadataExt as _;
     std::fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
 }
 
 /// Which file a path is: its canonical path. `None` when nothing is there.
 #[cfg(not(unix))]
-pub(crate) fn file_identity(path: &std::path::Path) -> Option<std::path::PathBuf> {
+pub(crate) fn file_identity(path: &std::path::Path) -> Option<FileIdentity> {
     std::fs::canonicalize(path).ok()
 }
 
