@@ -94,6 +94,12 @@ const _: () = {
     assert_send_sync::<sample::Shaped<sample::Sampler>>();
     assert_send_sync::<Error>();
     assert_send_sync::<summary::Summary>();
+    // The illuminance value types cross threads too (rayon, renderers).
+    assert_send_sync::<geometry::Pose>();
+    assert_send_sync::<illuminance::Plane>();
+    assert_send_sync::<illuminance::Stats>();
+    assert_send_sync::<illuminance::GridReport>();
+    assert_send_sync::<illuminance::Luminaire<std::sync::Arc<dyn sample::IntensityDistribution>>>();
     #[cfg(feature = "scene")]
     assert_send_sync::<illuminance::SceneSpec>();
 };

@@ -53,7 +53,6 @@
 //! [`GridReport::evaluate`] allocate their result vectors once.
 //! [`illuminance_on_plane_into_f32`] is the `f32` path for renderers.
 
-use std::sync::Arc;
 
 use glam::DVec3;
 #[cfg(feature = "parallel")]
@@ -105,16 +104,6 @@ pub const MIN_DISTANCE_METRES: f64 = 1e-3;
 
 /// Points per parallel work item for line and point-list evaluation.
 const CHUNK_POINTS: usize = 1024;
-
-// The public value types cross threads (rayon, renderers).
-const _: () = {
-    const fn send_sync<T: Send + Sync>() {}
-    send_sync::<Pose>();
-    send_sync::<Plane>();
-    send_sync::<Stats>();
-    send_sync::<GridReport>();
-    send_sync::<Luminaire<Arc<dyn IntensityDistribution>>>();
-};
 
 /// A distribution placed in the world, with its light-loss factor and lamp TILT table.
 ///
