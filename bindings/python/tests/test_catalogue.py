@@ -44,6 +44,27 @@ def test_cli_parquet_equals_gonio_batch_on_corpus(gonio_bin, corpus_root, tmp_pa
     assert cli.num_rows == len(gonio.find_files([corpus_root]))
 
 
+def test_find_files_is_gonio_batch_order_and_choice(gonio_bin, tmp_path):
+    # A subfolder "b/" sorts before the file "b.ies" beside it; upper case
+    # before lower; .tm33.xml counts, other .xml, ".ies" alone and .txt do not.
+    src = (FIXTURES / "downlight.ies").read_bytes()
+    for name in ["b.ies", "b/c.ldt", "b/a/z.IES", "a.ies", "B.LDT", "x.tm33.xml", "other.xml",
+                 ".ies", "notes.txt", "deep/er/one.eul"]:
+        path = tmp_path / "cat" / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(src)
+    report = subprocess.run(
+        [str(gonio_bin), "batch", "--format", "json", str(tmp_path / "cat")],
+        capture_output=True,
+        text=True,
+    )
+    order = [row["file"] for row in json.loads(report.stdout)]
+    found = gonio.find_files([tmp_path / "cat"])
+    assert found == order
+    rel = [str(Path(p).relative_to(tmp_path / "cat")) for p in found]
+    assert rel == ["B.LDT", "a.ies", "b/a/z.IES", "b/c.ldt", "b.ies", "deep/er/one.eul", "x.tm33.xml"]
+
+
 def test_rows_match_the_files_and_the_json_report(gonio_bin, corpus_root, tmp_path):
     table = cli_parquet(gonio_bin, [corpus_root], tmp_path / "c.parquet")
     rows = {r["path"]: r for r in table.to_pylist()}

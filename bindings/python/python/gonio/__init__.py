@@ -42,23 +42,41 @@ __all__ = [
 
 PathLike = Union[str, "os.PathLike[str]"]
 
-#: File name endings gonio reads when it searches a folder (any case).
-EXTENSIONS = (".ies", ".ldt", ".eul")
+#: File name endings gonio reads when it searches a folder (any case); other
+#: ``.xml`` files are not searched for (folders hold many that are not TM-33).
+EXTENSIONS = (".ies", ".ldt", ".eul", ".tm33", ".tm33.xml", ".gldf")
+
+
+def _is_photometric(name: str) -> bool:
+    """gonio's rule for a file name found in a folder (``inputs.rs``): the
+    extension, as ``os.path.splitext`` and Rust's ``Path::extension`` both
+    see it (none for ``.ies`` alone), is one of :data:`EXTENSIONS`, and an
+    ``.xml`` counts only as ``.tm33.xml``."""
+    stem, ext = os.path.splitext(name)
+    ext = ext.lower()
+    if ext == ".xml":
+        return os.path.splitext(stem)[1].lower() == ".tm33"
+    return ext in EXTENSIONS
 
 
 def find_files(inputs: Iterable[PathLike]) -> List[str]:
     """Expands files and folders (searched recursively) into photometric
     files, as ``gonio batch`` does: files are kept as given, folders yield
-    their ``.ies``/``.ldt``/``.eul`` files joined onto the folder's path."""
+    their photometric files (:data:`EXTENSIONS`) joined onto the folder's
+    path, in gonio's order: sorted component by component, so that a
+    subfolder ``b/`` comes before a file ``b.ies`` beside it."""
     found: List[str] = []
     for item in inputs:
         item = os.fspath(item)
         if os.path.isdir(item):
-            for root, dirs, files in os.walk(item):
-                dirs.sort()
-                for name in sorted(files):
-                    if name.lower().endswith(EXTENSIONS):
-                        found.append(os.path.join(root, name))
+            here = [
+                os.path.join(root, name)
+                for root, _dirs, files in os.walk(item)
+                for name in files
+                if _is_photometric(name)
+            ]
+            here.sort(key=lambda p: os.path.relpath(p, item).split(os.sep))
+            found.extend(here)
         else:
             found.append(item)
     return found
