@@ -11,7 +11,7 @@ $gonio plot fixtures/downlight.ies -o docs/downlight-polar.png
 $gonio grid fixtures/wallwasher.ldt --height 2.5 --x=-3:3:61 --y=-3:3:61 \
     --plot docs/wallwasher-isolux.png > /dev/null
 # One picture per plane of the scene: docs/workplane.png, docs/wall_north.png.
-$gonio scene fixtures/office.toml --plot docs/ > /dev/null
+$gonio scene fixtures/office.toml --out-dir docs/ > /dev/null
 # The first page of an indoor and an outdoor data sheet (needs pdftoppm).
 $gonio report fixtures/downlight.ies -o target/report-indoor.pdf
 $gonio report fixtures/streetlight.ies -o target/report-outdoor.pdf

@@ -595,7 +595,7 @@ pub(crate) enum ThemeArg {
     Dark,
 }
 
-/// Size and theme of plots, shared by `plot`, `grid --plot` and `scene --plot`.
+/// Size and theme of plots, shared by `plot`, `grid --plot` and `scene --out-dir`.
 #[derive(Debug, Clone, clap::Args)]
 pub(crate) struct PlotLook {
     /// Image size in pixels, `W,H` (e.g. `640,480`). By default 1000,1000,
@@ -635,7 +635,7 @@ impl PlotLook {
     }
 }
 
-/// Contour levels of isolux maps, shared by `grid --plot` and `scene --plot`.
+/// Contour levels of isolux maps, shared by `grid --plot` and `scene --out-dir`.
 #[derive(Debug, Clone, clap::Args)]
 pub(crate) struct IsoluxLevels {
     /// Contour levels of the isolux map, in its unit (e.g. `50,100,200,500`).

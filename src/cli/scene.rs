@@ -1,5 +1,5 @@
-//! `gonio scene SCENE.toml [--format csv|json] [--plot DIR]`: illuminance on
-//! every plane of a scene of posed luminaires.
+//! `gonio scene SCENE.toml [--format csv|json] [--out-dir DIR]`: illuminance
+//! on every plane of a scene of posed luminaires.
 
 use std::collections::HashSet;
 use std::path::PathBuf;
@@ -36,10 +36,20 @@ pub(crate) struct Args {
     /// Unit of the values: `lux` (`lx`) or `fc` (footcandles), any case.
     #[arg(long, default_value = "lux", value_name = "lux|fc")]
     units: IlluminanceUnit,
-    /// Also draw one isolux map per plane into this folder (`<plane>.png`).
-    #[arg(long)]
-    plot: Option<PathBuf>,
-    /// Image format of the plots.
+    /// Also draw one isolux map per plane into this folder
+    /// (`DIR/<plane>.png`), made when missing.
+    #[arg(long = "out-dir", value_name = "DIR")]
+    out_dir: Option<PathBuf>,
+    /// The old name of `--out-dir`, still read (with a warning) so that
+    /// scripts keep working; `-o` and `--out-dir` say file and folder.
+    #[arg(
+        long = "plot",
+        value_name = "DIR",
+        hide = true,
+        conflicts_with = "out_dir"
+    )]
+    plot_dir: Option<PathBuf>,
+    /// Image format of the maps in `--out-dir`.
     #[arg(long, default_value = "png", value_parser = ["png", "svg"])]
     plot_format: String,
     #[command(flatten)]
@@ -86,7 +96,10 @@ A plane is lit from the side u × v points to; a plane facing away from every \
 luminaire reads 0. Observers are listed under the planes (and in the JSON), \
 with the background luminance used and whether it was given or derived.
 
-Example: gonio scene fixtures/office.toml --format csv -o office.csv";
+Examples:
+  gonio scene fixtures/office.toml
+  gonio scene fixtures/office.toml --format csv -o office.csv
+  gonio scene fixtures/office.toml --out-dir maps/ --plot-format svg";
 
 /// The example `gonio scene --template` prints.
 pub(crate) const TEMPLATE: &str = include_str!("scene_template.toml");
@@ -100,6 +113,21 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         anyhow::bail!("give a scene file, or --template for an example");
     };
     let options = args.look.options()?;
+    let out_dir = match (&args.out_dir, &args.plot_dir) {
+        (Some(dir), _) => Some(dir.clone()),
+        (None, Some(dir)) => {
+            if !super::quiet() {
+                eprintln!(
+                    "warning: --plot DIR is now --out-dir DIR (-o names a file, --out-dir a folder)"
+                );
+            }
+            Some(dir.clone())
+        }
+        (None, None) => None,
+    };
+    if let Some(dir) = &out_dir {
+        super::check_out_dir(dir)?;
+    }
     let spec = SceneSpec::from_file_with(&scene_path, super::read_options().max_file_bytes)?;
     // The library hands the loader's error back unchanged; remember which
     // file failed so the message can name the scene entry that asked for it.
@@ -133,7 +161,7 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
             });
         }
     };
-    if let Some(dir) = &args.plot {
+    if let Some(dir) = &out_dir {
         // Before the evaluation: a folder that cannot be made fails now.
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         let _ = gonio::format::remove_stale_temporaries(dir);
@@ -143,7 +171,7 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let observers = observer_ugrs(&spec, &scene, &areas)?;
     // The plots first: a failing plot then never follows a complete report on
     // stdout, and a reader that closes stdout early (`| head`) still gets them.
-    if let Some(dir) = &args.plot {
+    if let Some(dir) = &out_dir {
         let positions: Vec<_> = scene.luminaires.iter().map(|l| l.pose.position()).collect();
         let mut used = HashSet::new();
         for (result, (name, plane)) in report.planes.iter().zip(&scene.planes) {

@@ -70,7 +70,7 @@ fn scene_csv_and_plots() {
     assert_eq!(rows.len(), 1 + 45 * 33 + 49 * 12);
     assert_eq!(rows[1][0], "workplane");
     assert_eq!(rows.last().unwrap()[0], "wall_north");
-    ok(d, &["scene", "office.toml", "--plot", "maps"]);
+    ok(d, &["scene", "office.toml", "--out-dir", "maps"]);
     let mut names: Vec<String> = std::fs::read_dir(d.join("maps"))
         .expect("maps")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
@@ -90,13 +90,32 @@ fn scene_csv_and_plots() {
         &[
             "scene",
             "office.toml",
-            "--plot",
+            "--out-dir",
             "maps",
             "--size",
             "600,600",
         ],
     );
     assert_eq!(size("wall_north.png"), (600, 600));
+}
+
+/// `--plot DIR`, the folder's old name, still draws the maps, and says the
+/// new one: `-o` names a file and `--out-dir` a folder.
+#[test]
+fn scene_plot_is_the_old_name_of_out_dir() {
+    let dir = tmp();
+    let d = dir.path();
+    office(d);
+    let r = ok(d, &["scene", "office.toml", "--plot", "old"]);
+    assert!(
+        r.stderr
+            .contains("warning: --plot DIR is now --out-dir DIR"),
+        "{r:?}"
+    );
+    assert_png(&d.join("old/workplane.png"));
+    let help = ok(d, &["scene", "--help"]).stdout;
+    assert!(help.contains("--out-dir <DIR>"), "{help}");
+    assert!(!help.contains("--plot <"), "{help}");
 }
 
 #[test]
@@ -160,7 +179,14 @@ fn scene_plots_of_similar_names_do_not_overwrite() {
     .expect("write");
     ok(
         d,
-        &["scene", "s.toml", "--plot", "maps", "--plot-format", "svg"],
+        &[
+            "scene",
+            "s.toml",
+            "--out-dir",
+            "maps",
+            "--plot-format",
+            "svg",
+        ],
     );
     let mut names: Vec<String> = std::fs::read_dir(d.join("maps"))
         .expect("maps")

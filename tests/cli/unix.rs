@@ -176,9 +176,12 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
     let line = fails(d, &["convert", "--to", "ldt", "-o", "folder", file, file]);
     assert!(line.contains("--out-dir DIR"), "{line}");
     // --out-dir given a file.
+    let scene = fixtures().join("office.toml");
+    let scene = scene.to_str().unwrap();
     for args in [
         &["convert", "--to", "ldt", "--out-dir", "plain.txt", file][..],
         &["report", "--out-dir", "plain.txt", file],
+        &["scene", scene, "--out-dir", "plain.txt"],
     ] {
         let line = fails(d, args);
         assert!(
@@ -186,6 +189,9 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
             "{args:?}: {line}"
         );
     }
+    // --out-dir given stdout.
+    let line = fails(d, &["scene", scene, "--out-dir", "-"]);
+    assert!(line.contains("--out-dir names a folder"), "{line}");
     // --out-dir needs --to.
     let line = fails(d, &["convert", "--out-dir", "folder", file]);
     assert!(line.contains("needs --to"), "{line}");
