@@ -21,7 +21,8 @@ use super::table::{TableFormat, csv_field};
     gonio compare a.ies b.ies c.ldt -o overlay.svg --kind cartesian")]
 pub(crate) struct Args {
     /// Two or more photometric files (.ies or .ldt); the first is the
-    /// reference the differences are taken from.
+    /// reference the differences are taken from. One of them may be `-`,
+    /// read from stdin (the format told from the content).
     #[arg(required = true, num_args = 2..)]
     files: Vec<PathBuf>,
     /// How the table is printed: aligned text, CSV or JSON, on stdout.
@@ -317,6 +318,7 @@ fn write_csv(out: &mut dyn std::io::Write, c: &Comparison) -> std::io::Result<()
 }
 
 pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
+    super::plot::check_one_stdin(&args.files)?;
     let image = match &args.output {
         Some(path) => Some((
             path,

@@ -218,12 +218,12 @@ enum Command {
     Scene(scene::Args),
     /// Draw a polar or cartesian goniometric diagram (SVG or PNG) of one file or several overlaid.
     #[command(
-        after_help = "Examples:\n  gonio plot fixtures/wallwasher.ldt -o polar.svg\n  gonio plot fixtures/wallwasher.ldt --kind cartesian --planes 0,45,90 -o cartesian.png\n  gonio plot fixtures/downlight.ies fixtures/wallwasher.ldt -o overlay.svg"
+        after_help = "Examples:\n  gonio plot fixtures/wallwasher.ldt -o polar.svg\n  gonio plot fixtures/wallwasher.ldt --kind cartesian --planes 0,45,90 -o cartesian.png\n  gonio plot fixtures/downlight.ies fixtures/wallwasher.ldt -o overlay.svg\n  gonio convert fixtures/wallwasher.ldt - --to ies | gonio plot - -o polar.png"
     )]
     Plot(plot::Args),
     /// Compare files: flux, maximum, beam, field, LOR, flux code and intensities, with overlaid diagrams.
     #[command(
-        after_help = "Examples:\n  gonio compare fixtures/downlight.ies fixtures/wallwasher.ldt\n  gonio compare a.ies a-converted.ldt --format json\n  gonio compare a.ies b.ldt --kind cartesian -o overlay.png"
+        after_help = "Examples:\n  gonio compare fixtures/downlight.ies fixtures/wallwasher.ldt\n  gonio compare a.ies a-converted.ldt --format json\n  gonio compare a.ies b.ldt --kind cartesian -o overlay.png\n  gonio convert fixtures/wallwasher.ldt - --to ies | gonio compare fixtures/wallwasher.ldt -"
     )]
     Compare(compare::Args),
     /// Export an intensity map for renderers (octahedral or equirectangular PFM).

@@ -59,7 +59,9 @@ pub(crate) struct ImageOutput {
     gonio plot a.ies b.ldt --kind cartesian -o overlay.png\n  \
     gonio plot spot.ldt -o - --image-format png > spot.png")]
 pub(crate) struct Args {
-    /// Photometric files (.ies or .ldt); several are overlaid, a colour each.
+    /// Photometric files (.ies or .ldt); several are overlaid, a colour
+    /// each. `-` reads one of them from stdin (the format told from the
+    /// content).
     #[arg(required = true)]
     files: Vec<PathBuf>,
     /// Output image: .svg or .png, or `-` for stdout (SVG unless
@@ -125,12 +127,24 @@ pub(crate) fn write_image(
     Ok(())
 }
 
-/// The legend name of an input: its file name.
+/// The legend name of an input: its file name, `<stdin>` for `-`.
 pub(crate) fn name_of(path: &Path) -> String {
+    if super::is_stdio(path) {
+        return super::STDIN_NAME.to_owned();
+    }
     path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
     )
+}
+
+/// Refuses a second `-` among `inputs` before anything is read: stdin is
+/// one stream, read once.
+pub(crate) fn check_one_stdin(inputs: &[PathBuf]) -> anyhow::Result<()> {
+    if inputs.iter().filter(|p| super::is_stdio(p)).count() > 1 {
+        bail!("`-` (stdin) can be given once: stdin is one stream, read once");
+    }
+    Ok(())
 }
 
 /// Checks `--planes`.
@@ -142,6 +156,7 @@ pub(crate) fn check_planes(planes: &[f64]) -> anyhow::Result<()> {
 }
 
 pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
+    check_one_stdin(&args.files)?;
     let format = output_format(&args.output, &args.image, &args.files)?;
     let options: PlotOptions = args.look.options()?;
     check_planes(&args.planes)?;

@@ -237,3 +237,78 @@ fn verbose_adds_notes_and_quiet_silences_warnings() {
     let r = run(d, &["-q", "-v", "batch", "in"]);
     assert_eq!(r.code, Some(2), "{r:?}");
 }
+
+/// `plot -` and `compare … -` read stdin: the same picture and table as the
+/// file gives, the file called `<stdin>`; a second `-` is refused before
+/// anything is read.
+#[test]
+fn plot_and_compare_read_stdin() {
+    let dir = tmp();
+    let d = dir.path();
+    let a = fixtures().join("downlight.ies");
+    let a = a.to_str().unwrap();
+    let b = fixtures().join("wallwasher.ldt");
+    let b = b.to_str().unwrap();
+    // plot -: a PNG of the requested size, an SVG with the file's title.
+    let r = run_stdin(
+        d,
+        &["plot", "-", "-o", "p.png", "--size", "400,300"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok(), "{r:?}");
+    assert_eq!(
+        png_size(&std::fs::read(d.join("p.png")).unwrap()),
+        (400, 300)
+    );
+    let r = run_stdin(
+        d,
+        &["plot", "-", "-o", "p.svg"],
+        &fixture_bytes("downlight.ies"),
+    );
+    assert!(r.ok(), "{r:?}");
+    let svg = assert_svg(&d.join("p.svg"));
+    assert!(svg.contains("Recessed round LED downlight"), "title");
+    // Overlay with stdin as one of the files, and stdin to stdout.
+    let r = run_stdin(
+        d,
+        &["plot", a, "-", "-o", "-"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok() && r.stdout.starts_with("<svg"), "{r:?}");
+    assert!(r.stdout.contains("&lt;stdin&gt;") || r.stdout.contains("<stdin>"));
+    // compare: the values of the file, under the name <stdin>.
+    let from_files = json(&ok(d, &["compare", a, b, "--format", "json"]));
+    let r = run_stdin(
+        d,
+        &["compare", a, "-", "--format", "json"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok(), "{r:?}");
+    let from_stdin = json(&r);
+    assert_eq!(
+        from_stdin["files"],
+        serde_json::json!(["downlight.ies", "<stdin>"])
+    );
+    assert_eq!(from_stdin["rows"], from_files["rows"]);
+    // stdin first: the reference.
+    let r = run_stdin(d, &["compare", "-", b], &fixture_bytes("downlight.ies"));
+    assert!(r.ok(), "{r:?}");
+    assert!(
+        r.stdout.lines().next().unwrap().contains("<stdin>"),
+        "{r:?}"
+    );
+    // At most one `-`.
+    for args in [
+        &["compare", "-", "-"][..],
+        &["plot", "-", "-", "-o", "x.svg"],
+    ] {
+        let r = run_stdin(d, args, &fixture_bytes("downlight.ies"));
+        assert_eq!(r.code, Some(1), "{args:?}: {r:?}");
+        assert!(
+            r.first_err_line()
+                .starts_with("error: `-` (stdin) can be given once"),
+            "{args:?}: {r:?}"
+        );
+    }
+    assert!(!d.join("x.svg").exists());
+}
