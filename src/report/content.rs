@@ -4,7 +4,6 @@
 use crate::error::{Error, Result};
 use crate::model::{PhotometricType, Photometry};
 use crate::plot::{DiagramSpec, PlotOptions};
-use crate::rating::roadway::LateralType;
 use crate::sample::Sampler;
 use crate::summary::Summary;
 
@@ -312,16 +311,14 @@ impl Report {
         let cartesian_svg =
             render(crate::plot::cartesian_plot(p, &sampler, &spec).render_svg(&options))?;
 
-        // Road classes are for type C road optics; a floodlight (type B)
-        // is aimed, not classed.
+        // The sheet is an outdoor one when the road class applies, by the
+        // one rule `info` and `batch` use (`summary::roadway_applies`: type
+        // C, mostly downward, the peak 1–6 MH along the road).
         let road = match crate::rating::roadway::roadway_class_of(
             &sampler,
             crate::rating::roadway::DEFAULT_STREET_SIDE_C_DEG,
         ) {
-            Ok(Some(c))
-                if kind == PhotometricType::C
-                    && !matches!(c.lateral, LateralType::V | LateralType::VS) =>
-            {
+            Ok(Some(c)) if crate::summary::roadway_applies(&c, kind, s.downward_fraction) => {
                 Some(c)
             }
             _ => None,
@@ -669,6 +666,33 @@ mod tests {
         }
         // cos¹⁰: beam 2·acos(0.5^(1/10)) = 42.17° (ARCHITECTURE.md).
         assert!((cone.beam_deg - 42.17).abs() < 0.2, "{}", cone.beam_deg);
+    }
+
+    /// The sheet is outdoor (isocandela diagram, road class, BUG) exactly
+    /// when `info` says the road class applies: one rule, not two.
+    #[test]
+    fn the_sheet_is_outdoor_where_info_says_the_road_class_applies() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures");
+        let mut outdoor = Vec::new();
+        for name in [
+            "downlight.ies",
+            "wallwasher.ldt",
+            "streetlight.ies",
+            "road.ies",
+        ] {
+            let p = crate::format::read(dir.join(name)).unwrap();
+            let r = Report::of(&p, name).unwrap();
+            let applies = r.summary.roadway_class.as_ref().is_some_and(|c| c.applies);
+            assert_eq!(r.isocandela_svg.is_some(), applies, "{name}");
+            if applies {
+                outdoor.push(name);
+            }
+        }
+        assert_eq!(outdoor, ["streetlight.ies", "road.ies"]);
+        // A wall-washer's class (very short) describes no road optic.
+        let p = crate::format::read(dir.join("wallwasher.ldt")).unwrap();
+        let r = Report::of(&p, "wallwasher.ldt").unwrap();
+        assert!(r.summary.roadway_class.is_some_and(|c| !c.applies));
     }
 
     #[test]
