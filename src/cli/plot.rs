@@ -181,10 +181,11 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         return write_image(&args.output, format, |f| match args.kind {
             Kind::Polar => gonio::plot::polar_diagram(p, sampler, &spec).render(f, &options),
             Kind::Cartesian => gonio::plot::cartesian_plot(p, sampler, &spec).render(f, &options),
-            Kind::Isocandela => gonio::plot::isocandela_diagram(
+            Kind::Isocandela => gonio::plot::isocandela_plot(
+                p,
                 sampler,
                 gonio::rating::roadway::DEFAULT_STREET_SIDE_C_DEG,
-                &names[0],
+                &spec,
             )?
             .render(f, &options),
         })

@@ -345,6 +345,31 @@ pub fn polar_diagram(p: &Photometry, sampler: &Sampler, spec: &DiagramSpec) -> P
     }
 }
 
+/// The isocandela diagram of `p` (street side toward `street_side_c_deg`)
+/// in the unit the spec asks for: candela, or cd/klm with a caption line
+/// saying what the values were normalised to (1000 lamp lumens, or the
+/// luminaire flux for absolute photometry), as the polar and Cartesian
+/// diagrams say it. The title is the luminaire's, else the spec's.
+///
+/// Refuses a non-finite angle with [`crate::Error::Argument`].
+pub fn isocandela_plot(
+    p: &Photometry,
+    sampler: &Sampler,
+    street_side_c_deg: f64,
+    spec: &DiagramSpec,
+) -> crate::error::Result<super::IsocandelaDiagram> {
+    let (scale, unit_name, note) = unit(p, spec.per_kilolumen);
+    let mut d = super::isocandela::isocandela_in(
+        sampler,
+        street_side_c_deg,
+        &title(p, spec),
+        scale,
+        unit_name,
+    )?;
+    d.caption.extend(note);
+    Ok(d)
+}
+
 /// One file of an overlay: its photometry, sampler and legend name.
 #[derive(Debug, Clone, Copy)]
 pub struct Overlaid<'a> {
@@ -716,6 +741,31 @@ mod tests {
             Some(("along u (m)".into(), "height z (m)".into()))
         );
         assert!((m.x_range_m.1 - 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn isocandela_in_cd_per_klm_scales_values_and_levels_and_says_so() {
+        let p = crate::synth::warn_spot(2000.0, 4.0, 1.0).unwrap();
+        let s = Sampler::new(&p);
+        let street = crate::rating::roadway::DEFAULT_STREET_SIDE_C_DEG;
+        let cd = isocandela_plot(&p, &s, street, &DiagramSpec::default()).unwrap();
+        let spec = DiagramSpec {
+            per_kilolumen: true,
+            ..DiagramSpec::default()
+        };
+        let klm = isocandela_plot(&p, &s, street, &spec).unwrap();
+        let f = 1000.0 / p.lamp_lumens().unwrap();
+        for (a, b) in cd.values.iter().zip(&klm.values) {
+            assert!((a * f - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} {b}");
+        }
+        for (a, b) in cd.levels.iter().zip(&klm.levels) {
+            assert!((a.0 * f - b.0).abs() <= 1e-9 * a.0, "{a:?} {b:?}");
+            assert_eq!(a.1, b.1);
+        }
+        assert!(klm.caption.iter().any(|c| c.contains("lamp flux")));
+        assert!(klm.caption[0].contains("cd/klm"), "{:?}", klm.caption);
+        assert!(!cd.caption.iter().any(|c| c.contains("normalised")));
+        assert_eq!(cd.trace, klm.trace);
     }
 
     #[test]

@@ -51,12 +51,13 @@ pub struct IsocandelaDiagram {
     pub along_range_mh: (f64, f64),
     /// First and last sample across the road, MH.
     pub across_range_mh: (f64, f64),
-    /// `nx × ny` intensities toward the ground points, cd, row-major:
-    /// across outer, along fastest.
+    /// `nx × ny` intensities toward the ground points, row-major: across
+    /// outer, along fastest; cd, or cd/klm from [`super::isocandela_plot`]
+    /// with `per_kilolumen` (the caption then says so).
     pub values: Vec<f64>,
-    /// Isocandela levels, cd, with their labels.
+    /// Isocandela levels, in the unit of `values`, with their labels.
     pub levels: Vec<(f64, String)>,
-    /// The half-maximum level (drawn heavier), cd.
+    /// The half-maximum level (drawn heavier), in the unit of `values`.
     pub half_max_candela: Option<f64>,
     /// Points of the half-maximum trace, MH `(along, across)`.
     pub trace: Vec<(f64, f64)>,
@@ -79,6 +80,20 @@ pub fn isocandela_diagram(
     street_side_c_deg: f64,
     title: &str,
 ) -> Result<IsocandelaDiagram> {
+    isocandela_in(sampler, street_side_c_deg, title, 1.0, "cd")
+}
+
+/// [`isocandela_diagram`] with the values in another unit: candela times
+/// `scale`, called `unit` in the caption (cd/klm for
+/// [`super::isocandela_plot`]). The classification is read in candela and
+/// does not depend on the unit.
+pub(crate) fn isocandela_in(
+    sampler: &Sampler,
+    street_side_c_deg: f64,
+    title: &str,
+    scale: f64,
+    unit: &str,
+) -> Result<IsocandelaDiagram> {
     let class = roadway_class_of(sampler, street_side_c_deg)?;
     let (along, across) = ((-6.5, 6.5), (-3.0, 5.0));
     let n = |r: (f64, f64)| ((r.1 - r.0) / GRID_STEP_MH).round() as usize + 1;
@@ -92,7 +107,7 @@ pub fn isocandela_diagram(
         for i in 0..nx {
             let x = along.0 + (along.1 - along.0) * i as f64 / (nx - 1) as f64;
             let d = glam::DVec3::new(x * ax + y * cx, x * ay + y * cy, -1.0);
-            values.push(sampler.intensity(d));
+            values.push(sampler.intensity(d) * scale);
         }
     }
     let pt = |g: crate::rating::roadway::GroundPoint| (g.along_mh, g.across_mh);
@@ -100,9 +115,9 @@ pub fn isocandela_diagram(
         Some(c) => (
             LEVEL_FRACTIONS
                 .iter()
-                .map(|f| (f * c.max_candela, format!("{:.0} %", 100.0 * f)))
+                .map(|f| (f * c.max_candela * scale, format!("{:.0} %", 100.0 * f)))
                 .collect(),
-            caption_of(c),
+            caption_of(c, scale, unit),
         ),
         None => (Vec::new(), vec!["no light below the horizon".to_owned()]),
     };
@@ -114,7 +129,7 @@ pub fn isocandela_diagram(
         across_range_mh: across,
         values,
         levels,
-        half_max_candela: class.as_ref().map(|c| c.half_max_candela),
+        half_max_candela: class.as_ref().map(|c| c.half_max_candela * scale),
         trace: class
             .as_ref()
             .map(|c| c.trace.iter().copied().map(pt).collect())
@@ -125,12 +140,12 @@ pub fn isocandela_diagram(
     })
 }
 
-fn caption_of(c: &RoadwayClass) -> Vec<String> {
+fn caption_of(c: &RoadwayClass, scale: f64, unit: &str) -> Vec<String> {
     vec![
         format!(
-            "IES {} · max {:.0} cd lands {:.2} MH along, {:.2} MH across",
+            "IES {} · max {} {unit} lands {:.2} MH along, {:.2} MH across",
             c.label(),
-            c.max_candela,
+            super::ticks::format_thousands(c.max_candela * scale),
             c.max_point.along_mh.abs(),
             c.max_point.across_mh
         ),

@@ -50,8 +50,8 @@ use plotters_svg::SVGBackend;
 
 pub use cartesian::{CartesianPlot, Curve, CurveStyle, Dash};
 pub use diagrams::{
-    DiagramSpec, Overlaid, cartesian_overlay, cartesian_plot, isolux_map, polar_diagram,
-    polar_overlay,
+    DiagramSpec, Overlaid, cartesian_overlay, cartesian_plot, isocandela_plot, isolux_map,
+    polar_diagram, polar_overlay,
 };
 pub use isocandela::{IsocandelaDiagram, isocandela_diagram};
 pub use isolux::{ColourScale, IsoluxMap, LOG_FROM_RATIO, LOG_MAX_RATIO};

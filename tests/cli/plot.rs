@@ -172,3 +172,55 @@ fn plot_cartesian_covers_the_stored_angles_only() {
             .contains("vertical angle γ from the nadir (degrees)")
     );
 }
+
+/// Every kind of diagram says when its values are normalised: cd/klm of an
+/// absolute file is per 1000 lm of luminaire flux, of a relative one per
+/// 1000 lamp lumens, and overlays say it per file. Diagrams in cd and lux
+/// (isolux maps, compare's overlay, the report's pictures) have nothing to
+/// say, and say nothing.
+#[test]
+fn every_diagram_says_when_values_are_normalised() {
+    let dir = tmp();
+    let d = dir.path();
+    let abs = write_absolute(d);
+    let abs = abs.to_str().unwrap();
+    let rel = copy_fixture("downlight.ies", d);
+    let rel = rel.to_str().unwrap();
+    const ABSOLUTE: &str =
+        "cd/klm normalised from absolute photometry: per 1000 lm of luminaire flux";
+    const RELATIVE: &str = "cd/klm: normalised to 1000 lm of lamp flux (2200 lm)";
+    let svg = |args: &[&str]| ok(d, &[args, &["-o", "-"]].concat()).stdout;
+    for kind in ["polar", "cartesian", "isocandela"] {
+        let normalised = svg(&["plot", abs, "--kind", kind, "--units", "cdklm"]);
+        assert!(normalised.contains(ABSOLUTE), "{kind}:\n{normalised}");
+        let normalised = svg(&["plot", rel, "--kind", kind, "--units", "cdklm"]);
+        assert!(normalised.contains(RELATIVE), "{kind}:\n{normalised}");
+        let candela = svg(&["plot", abs, "--kind", kind]);
+        assert!(!candela.contains("normalised"), "{kind} in cd");
+    }
+    // The isocandela caption gives the maximum in the unit drawn: the
+    // absolute file's 100 cd over its own flux.
+    let flux = num(&info(d, abs), "total_lumens");
+    let text = svg(&["plot", abs, "--kind", "isocandela", "--units", "cdklm"]);
+    let want = format!("max {:.1} cd/klm lands", 100.0 * 1000.0 / flux);
+    assert!(text.contains(&want), "{want}:\n{text}");
+    // Overlays: one line per file, named.
+    for kind in ["polar", "cartesian"] {
+        let text = svg(&["plot", abs, rel, "--kind", kind, "--units", "cdklm"]);
+        assert!(
+            text.contains(&format!("absolute.ies: {ABSOLUTE}"))
+                && text.contains(&format!("downlight.ies: {RELATIVE}")),
+            "{kind} overlay:\n{text}"
+        );
+    }
+    // compare draws in cd; isolux maps are in lux; the report in cd.
+    let text = svg(&["compare", abs, rel]);
+    assert!(text.contains(" cd") && !text.contains("normalised"));
+    let grid = ["grid", abs, "--height", "3", "--x=-2:2:9", "--y=-2:2:9"];
+    ok(d, &[&grid[..], &["--plot", "iso.svg"]].concat());
+    let text = assert_svg(&d.join("iso.svg"));
+    assert!(text.contains("Eavg") && text.contains(" lx") && !text.contains("normalised"));
+    ok(d, &["report", abs, "-o", "sheet.html"]);
+    let html = std::fs::read_to_string(d.join("sheet.html")).unwrap();
+    assert!(html.contains("<svg") && !html.contains("normalised"));
+}
