@@ -467,7 +467,8 @@ fn draw_half_labels<DB: DrawingBackend>(
 
 /// An enlarged panel of the beam over the upper left quarter of the disc:
 /// intensity against the signed angle within ±`half` degrees, on the disc's
-/// value scale, with the beam and field edges.
+/// value scale (its rings as the value axis, labelled as the disc's are,
+/// the unit on the top one), with the beam and field edges.
 fn draw_zoom<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     m: &Metrics,
@@ -483,8 +484,30 @@ fn draw_zoom<DB: DrawingBackend>(
     let tick = style::text(m.tick() * 0.85, &palette.muted);
     let (_, th) = frame::text_size(root, "0°", &tick);
     let th = f64::from(th);
+    // The value axis: the disc's rings, every one or every other.
+    let rings = ring_count(layout);
+    let every = if rings > 6 { 2 } else { 1 };
+    let values: Vec<(f64, String)> = (0..=rings)
+        .filter(|k| k % every == 0 || *k == rings)
+        .map(|k| {
+            let value = f64::from(k) * layout.ring_step;
+            let (text, unit) =
+                PolarDiagram::ring_label(value, layout.ring_step, layout.radius_max, &d.value_unit);
+            let text = if k == rings && !unit.is_empty() {
+                format!("{text} {unit}")
+            } else {
+                text
+            };
+            (value, text)
+        })
+        .collect();
+    let label_w = values
+        .iter()
+        .map(|(_, t)| frame::text_size(root, t, &tick).0)
+        .max()
+        .map_or(0.0, f64::from);
     // The plot inside the panel, with room for the labels.
-    let (px0, px1) = (x0 + th * 0.8, x1 - th * 0.8);
+    let (px0, px1) = (x0 + label_w + th * 0.8, x1 - th * 1.2);
     let (py0, py1) = (y0 + th * 1.8, y1 - th * 1.8);
     if px1 - px0 < 10.0 || py1 - py0 < 10.0 {
         return Ok(());
@@ -506,6 +529,23 @@ fn draw_zoom<DB: DrawingBackend>(
             (py1 - (v / layout.radius_max).clamp(0.0, 1.0) * (py1 - py0)).round() as i32,
         )
     };
+    for (value, text) in &values {
+        let (x, y) = to_px(-half, *value);
+        if *value > 0.0 {
+            root.draw(&PathElement::new(
+                vec![(x, y), to_px(half, *value)],
+                palette.grid_minor.stroke_width(m.stroke(1.0)),
+            ))
+            .map_err(drawing_error)?;
+        }
+        frame::label(
+            root,
+            text,
+            (x - m.px(4.0), y),
+            &tick,
+            (HPos::Right, VPos::Center),
+        )?;
+    }
     // Axis and ticks at −half, 0, +half.
     root.draw(&PathElement::new(
         vec![to_px(-half, 0.0), to_px(half, 0.0)],
@@ -871,6 +911,32 @@ mod tests {
             PolarDiagram::ring_label(250.0, 250.0, 1250.0, "cd"),
             ("250".to_owned(), "cd".to_owned())
         );
+    }
+
+    #[test]
+    fn the_enlarged_panel_has_the_rings_as_its_value_axis() {
+        let spot = |zoom| PolarDiagram {
+            value_unit: "cd".into(),
+            curves: vec![PolarCurve {
+                label: "C0–C180".into(),
+                points: cos_n(400, 2_400_000.0),
+                ..PolarCurve::default()
+            }],
+            zoom_half_deg: zoom,
+            ..PolarDiagram::default()
+        };
+        let count = |d: &PolarDiagram, text: &str| {
+            let svg = d.render_svg(&PlotOptions::default()).unwrap();
+            svg.lines().filter(|l| l.trim() == text).count()
+        };
+        let (plain, zoomed) = (spot(None), spot(Some(10.0)));
+        assert_eq!(plain.layout().ring_step, 500_000.0);
+        // The disc labels its rings once; the panel again, in kcd with the
+        // unit on the top one, and its zero.
+        for (text, disc) in [("2500 kcd", 1), ("2000", 1), ("500", 1), ("0", 0)] {
+            assert_eq!(count(&plain, text), disc, "{text}");
+            assert_eq!(count(&zoomed, text), disc + 1, "{text}");
+        }
     }
 
     #[test]
