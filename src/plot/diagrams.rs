@@ -342,6 +342,7 @@ pub fn polar_diagram(p: &Photometry, sampler: &Sampler, spec: &DiagramSpec) -> P
         field_angle_deg: beam.map(|b| b.average_field_deg),
         angle_marks,
         notes: note.into_iter().collect(),
+        mark_style: super::MarkStyle::Spokes,
     }
 }
 
@@ -382,12 +383,15 @@ pub struct Overlaid<'a> {
 }
 
 /// Polar curves of several files on one disc: a colour per file, a dash per
-/// plane, named `file · plane`; the highest maximum marked, each file's
-/// beam and field in the caption.
+/// plane, named `file · plane`, each file's halves named in its colour; the
+/// highest maximum marked; every curve's beam and field edges as dots on it
+/// ([`MarkStyle::OnCurves`](super::MarkStyle::OnCurves)), with each file's
+/// angles in the notes; an enlarged panel when every beam is narrow.
 #[must_use]
 pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram {
     let mut d = PolarDiagram {
         title: spec.title.clone().unwrap_or_else(|| "comparison".into()),
+        mark_style: super::MarkStyle::OnCurves,
         ..PolarDiagram::default()
     };
     let mut best: Option<(f64, f64, String)> = None;
@@ -417,21 +421,31 @@ pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram
                 best = Some((a, v, format!("{place} ({})", f.name)));
             }
         }
-        let beams: Vec<String> = d.curves[first..]
+        let marks: Vec<AngleMarks> = (first..d.curves.len())
+            .map(|k| marks_of(k, &d.curves[k].points))
+            .collect();
+        let width = |e: Option<(f64, f64)>| e.map(|(a, b)| format!("{:.1}°", (b - a).abs()));
+        let beams: Vec<String> = marks
             .iter()
             .zip(&planes)
-            .filter_map(|(c, &q)| {
-                let (a, b) = edges(&c.points, crate::metrics::BEAM_FRACTION)?;
-                Some(format!("{} {:.1}°", plane_label(kind, q), (b - a).abs()))
+            .filter_map(|(mk, &q)| {
+                let text = match (width(mk.beam_edges_deg), width(mk.field_edges_deg)) {
+                    (Some(b), Some(f)) => format!("{b} / {f}"),
+                    (Some(b), None) => b,
+                    _ => return None,
+                };
+                Some(format!("{} {text}", plane_label(kind, q)))
             })
             .collect();
         if !beams.is_empty() {
             d.notes.insert(
                 i.min(d.notes.len()),
-                format!("{}: beam {}", f.name, beams.join(", ")),
+                format!("{}: beam / field {}", f.name, beams.join(", ")),
             );
         }
+        d.angle_marks.extend(marks);
     }
+    d.zoom_half_deg = zoom_for(&d.angle_marks);
     units.dedup();
     d.value_unit = if units.len() == 1 {
         units[0].into()
@@ -442,9 +456,6 @@ pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram
         d.max_marker = Some((a, v));
         d.max_label = Some(place);
     }
-    // Only the first file's halves are named; the others use the same planes.
-    let per_file = spec.planes_deg.len().max(1);
-    d.half_labels.truncate(per_file);
     d.subtitle = Some(format!(
         "{} files, planes in dashes: solid, dashed, dotted",
         files.len()
@@ -766,6 +777,84 @@ mod tests {
         assert!(klm.caption[0].contains("cd/klm"), "{:?}", klm.caption);
         assert!(!cd.caption.iter().any(|c| c.contains("normalised")));
         assert_eq!(cd.trace, klm.trace);
+    }
+
+    /// Each file's curves have their halves named and their own beam and
+    /// field edges, drawn as dots; a curve hidden under another of its file
+    /// gets no dots, and the legend names only the plane it lies under.
+    #[test]
+    fn overlays_name_every_files_halves_and_mark_every_curve() {
+        let a = crate::synth::warn_spot(1000.0, 2.0, 1.0).unwrap();
+        let b = crate::synth::from_fn(
+            &crate::synth::Layout::uniform(2.5, crate::synth::HorizontalRange::Full, 15.0).unwrap(),
+            |c, g| {
+                // cos² γ in C0–C180, cos¹⁰ γ in C90–C270.
+                let n = 2.0 + 8.0 * c.to_radians().sin().powi(2);
+                500.0 * g.to_radians().cos().max(0.0).powf(n)
+            },
+        )
+        .unwrap();
+        let (sa, sb) = (Sampler::new(&a), Sampler::new(&b));
+        let files = [
+            Overlaid {
+                name: "a.ies",
+                photometry: &a,
+                sampler: &sa,
+            },
+            Overlaid {
+                name: "b.ies",
+                photometry: &b,
+                sampler: &sb,
+            },
+        ];
+        let d = polar_overlay(&files, &DiagramSpec::default());
+        assert_eq!(d.mark_style, crate::plot::MarkStyle::OnCurves);
+        assert_eq!(d.half_labels.len(), d.curves.len());
+        assert_eq!(d.half_labels[2], ("C0".to_owned(), "C180".to_owned()));
+        assert_eq!(d.half_labels[3], ("C90".to_owned(), "C270".to_owned()));
+        // Every curve's edges, each from its own points.
+        assert_eq!(d.angle_marks.len(), d.curves.len());
+        for (k, mk) in d.angle_marks.iter().enumerate() {
+            assert_eq!(mk.curve, k);
+            let want = edges(&d.curves[k].points, crate::metrics::BEAM_FRACTION);
+            assert_eq!(mk.beam_edges_deg, want, "curve {k}");
+        }
+        let (a0, a1) = d.angle_marks[0].beam_edges_deg.unwrap();
+        let beam_a = crate::metrics::beam_angles(&a).unwrap().average_beam_deg;
+        assert!(((a1 - a0) - beam_a).abs() < 0.5, "{a0} {a1} {beam_a}");
+        // b is wider in C0–C180 than in C90–C270.
+        let width = |k: usize| {
+            let (x, y) = d.angle_marks[k].beam_edges_deg.unwrap();
+            y - x
+        };
+        assert!(width(2) > width(3) + 5.0, "{} {}", width(2), width(3));
+        // The angles go to the notes, per file, not to the caption.
+        assert!(d.caption().iter().all(|l| !l.contains("beam")));
+        assert!(
+            d.notes
+                .iter()
+                .any(|n| n.starts_with("a.ies: beam / field C0–C180"))
+        );
+        assert!(
+            d.notes
+                .iter()
+                .any(|n| n.starts_with("b.ies: beam / field C0–C180"))
+        );
+        // The drawing: each file's halves on one line in its colour, the
+        // dot legend, and a's second plane (the same as its first) hidden.
+        let svg = d.render_svg(&crate::plot::PlotOptions::default()).unwrap();
+        let lines: Vec<&str> = svg.lines().map(str::trim).collect();
+        assert_eq!(lines.iter().filter(|l| **l == "C0 · C90 →").count(), 2);
+        assert_eq!(lines.iter().filter(|l| **l == "← C180 · C270").count(), 2);
+        assert!(lines.contains(&"beam edge (50 %)") && lines.contains(&"field edge (10 %)"));
+        assert!(
+            lines.contains(&"a.ies · C90–C270 (hidden under C0–C180)"),
+            "{lines:?}"
+        );
+        // Dots: two beam and two field edges for each of the three drawn
+        // curves, filled ones in the curves' colours.
+        let dots = svg.matches("<circle").count();
+        assert!(dots >= 12, "{dots} circles");
     }
 
     #[test]

@@ -9,7 +9,7 @@ use plotters::chart::ChartContext;
 use plotters::coord::Shift;
 use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::types::RangedCoordf64;
-use plotters::element::{DashedPathElement, PathElement, Rectangle, Text};
+use plotters::element::{Circle, DashedPathElement, PathElement, Rectangle, Text};
 use plotters::prelude::{DrawingArea, DrawingBackend};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{Color, RGBColor, TextStyle};
@@ -218,6 +218,7 @@ pub(crate) fn curve_entries(palette: &Palette, curves: &[Curve]) -> Vec<Entry> {
             label: c.label.clone(),
             color: palette.curve(c.colour_index(k)),
             stroke: c.style.dash,
+            dot: None,
         })
         .collect()
 }
@@ -261,6 +262,39 @@ pub(crate) struct Entry {
     pub(crate) color: RGBColor,
     /// The line kind.
     pub(crate) stroke: Stroke,
+    /// A dot instead of the line, filled (`true`) or open: for marks drawn
+    /// as points on the curves.
+    pub(crate) dot: Option<bool>,
+}
+
+/// `entries` with every label that would not fit `width` alone on a row
+/// shortened in the middle (`holg__eulu…batwing.ldt`), so that no legend
+/// text runs off the canvas.
+fn fitted_entries<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    m: &Metrics,
+    palette: &Palette,
+    entries: &[Entry],
+    width: i32,
+) -> Vec<Entry> {
+    let style = style::text(m.label(), &palette.text);
+    let room = width - (m.px(34.0) + m.px(8.0));
+    entries
+        .iter()
+        .map(|e| {
+            let mut e = e.clone();
+            let chars: Vec<char> = e.label.chars().collect();
+            let mut cut = 0;
+            while text_size(root, &e.label, &style).0 > room && cut + 2 < chars.len() {
+                cut += 1;
+                let keep = chars.len() - cut;
+                let head: String = chars[..keep / 2].iter().collect();
+                let tail: String = chars[chars.len() - (keep - keep / 2)..].iter().collect();
+                e.label = format!("{head}…{tail}");
+            }
+            e
+        })
+        .collect()
 }
 
 /// The height a centred, wrapped legend would take in `width` pixels.
@@ -271,7 +305,8 @@ pub(crate) fn legend_height<DB: DrawingBackend>(
     entries: &[Entry],
     width: i32,
 ) -> i32 {
-    let rows = legend_rows(root, m, palette, entries, width);
+    let entries = fitted_entries(root, m, palette, entries, width);
+    let rows = legend_rows(root, m, palette, &entries, width);
     let line = m.px(30.0);
     rows.len() as i32 * line
 }
@@ -315,18 +350,24 @@ pub(crate) fn legend<DB: DrawingBackend>(
     top: i32,
 ) -> Result<i32> {
     let width = m.width - 2 * m.margin();
+    let entries = fitted_entries(root, m, palette, entries, width);
     let style = style::text(m.label(), &palette.text);
     let line = m.px(30.0);
     let gap = m.px(28.0);
     let sample = m.px(34.0);
     let mut y = top + line / 2;
-    for row in legend_rows(root, m, palette, entries, width) {
+    for row in legend_rows(root, m, palette, &entries, width) {
         let total: i32 = row.iter().map(|(_, w)| w).sum::<i32>() + gap * (row.len() as i32 - 1);
         let mut x = (m.width - total) / 2;
         for (k, w) in row {
             let e = &entries[k];
-            let pts = vec![(x, y), (x + sample, y)];
-            polyline(root, m, pts, e.color, m.stroke(3.0), e.stroke)?;
+            match e.dot {
+                None => {
+                    let pts = vec![(x, y), (x + sample, y)];
+                    polyline(root, m, pts, e.color, m.stroke(3.0), e.stroke)?;
+                }
+                Some(filled) => dot(root, m, palette, (x + sample / 2, y), e.color, filled)?,
+            }
             label(
                 root,
                 &e.label,
@@ -339,6 +380,26 @@ pub(crate) fn legend<DB: DrawingBackend>(
         y += line;
     }
     Ok(y - line / 2)
+}
+
+/// A mark dot at `at`: filled in `colour`, or a ring of it on the
+/// background.
+pub(crate) fn dot<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    m: &Metrics,
+    palette: &Palette,
+    at: (i32, i32),
+    colour: RGBColor,
+    filled: bool,
+) -> Result<()> {
+    let r = m.px(5.5).max(2);
+    if filled {
+        root.draw(&Circle::new(at, r, colour.filled()))
+    } else {
+        root.draw(&Circle::new(at, r, palette.background.filled()))
+            .and_then(|()| root.draw(&Circle::new(at, r, colour.stroke_width(m.stroke(2.0)))))
+    }
+    .map_err(drawing_error)
 }
 
 /// The height of the caption block that [`caption`] would draw.

@@ -55,7 +55,9 @@ pub use diagrams::{
 };
 pub use isocandela::{IsocandelaDiagram, isocandela_diagram};
 pub use isolux::{ColourScale, IsoluxMap, LOG_FROM_RATIO, LOG_MAX_RATIO};
-pub use polar::{AngleMarks, HIDDEN_TOLERANCE, PolarCurve, PolarDiagram, PolarLayout, project};
+pub use polar::{
+    AngleMarks, HIDDEN_TOLERANCE, MarkStyle, PolarCurve, PolarDiagram, PolarLayout, project,
+};
 pub use style::{FONT_FAMILY, Theme};
 
 use crate::error::{Error, Result};

@@ -63,6 +63,24 @@ pub struct PolarDiagram {
     pub zoom_half_deg: Option<f64>,
     /// Lines of notes below the caption (e.g. how values were normalised).
     pub notes: Vec<String>,
+    /// How [`PolarDiagram::angle_marks`] are drawn. By default
+    /// [`MarkStyle::Spokes`].
+    pub mark_style: MarkStyle,
+}
+
+/// How the beam and field edges of the curves are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MarkStyle {
+    /// Spokes from the centre to the outer ring in the curve's colour,
+    /// dashed at the beam edges and dotted at the field edges, and each
+    /// curve's angles in the caption: for a few curves of one file.
+    #[default]
+    Spokes,
+    /// Dots on the curves where they fall to 50 % (filled) and 10 % (open)
+    /// of their maximum, and no angles in the caption (the notes carry
+    /// them): for overlays, where a spoke per edge and curve would hide the
+    /// curves.
+    OnCurves,
 }
 
 /// The beam and field edges of one curve of a polar diagram.
@@ -165,7 +183,9 @@ impl PolarDiagram {
             (None, None) => None,
         };
         let mut lines = Vec::new();
-        if self.angle_marks.is_empty() {
+        if self.mark_style == MarkStyle::OnCurves {
+            // The notes give the angles, per file.
+        } else if self.angle_marks.is_empty() {
             lines.extend(pair(
                 angle(self.beam_angle_deg),
                 angle(self.field_angle_deg),
@@ -208,6 +228,28 @@ impl PolarDiagram {
         hidden_under(&self.curves, r * HIDDEN_TOLERANCE)
     }
 
+    /// The marks to draw as dots: each with its curve and the curve's value
+    /// at an angle (linear between its points), skipping hidden curves.
+    #[allow(clippy::type_complexity)]
+    fn marks_on_curves<'a>(
+        &'a self,
+        hidden: &'a [Option<usize>],
+    ) -> impl Iterator<
+        Item = (
+            &'a AngleMarks,
+            &'a PolarCurve,
+            impl Fn(f64) -> Option<f64> + 'a,
+        ),
+    > + 'a {
+        self.angle_marks.iter().filter_map(move |mk| {
+            let c = self.curves.get(mk.curve)?;
+            if hidden.get(mk.curve).is_some_and(Option::is_some) {
+                return None;
+            }
+            Some((mk, c, move |a: f64| value_at(&c.points, a)))
+        })
+    }
+
     /// The text of ring `value` (rings `step` apart, outer ring `outer`):
     /// thousands separated, in thousands (`k` before the unit) from 100 000.
     #[must_use]
@@ -224,6 +266,32 @@ impl PolarDiagram {
             )
         }
     }
+}
+
+/// The value of the curve through `points` (in any order) at `angle`,
+/// linear between the two points around it; `None` outside them.
+fn value_at(points: &[(f64, f64)], angle: f64) -> Option<f64> {
+    if !angle.is_finite() {
+        return None;
+    }
+    let mut below: Option<(f64, f64)> = None;
+    let mut above: Option<(f64, f64)> = None;
+    for &(a, v) in points
+        .iter()
+        .filter(|(a, v)| a.is_finite() && v.is_finite())
+    {
+        if a <= angle && below.is_none_or(|b| a > b.0) {
+            below = Some((a, v));
+        }
+        if a >= angle && above.is_none_or(|b| a < b.0) {
+            above = Some((a, v));
+        }
+    }
+    let ((a0, v0), (a1, v1)) = (below?, above?);
+    if a1 - a0 <= 0.0 {
+        return Some(v0);
+    }
+    Some(v0 + (v1 - v0) * (angle - a0) / (a1 - a0))
 }
 
 /// For each curve, the first earlier curve with the same angles whose values
@@ -253,7 +321,14 @@ pub(crate) fn entries_with_hidden(
     let mut entries = frame::curve_entries(palette, curves);
     for (e, h) in entries.iter_mut().zip(hidden) {
         if let Some(j) = h {
-            e.label = format!("{} (hidden under {})", e.label, curves[*j].label);
+            // In an overlay (`file · plane`) a curve hidden under another
+            // of its own file names only the plane.
+            let under = &curves[*j].label;
+            let under = match (e.label.split_once(" · "), under.split_once(" · ")) {
+                (Some((a, _)), Some((b, plane))) if a == b => plane,
+                _ => under.as_str(),
+            };
+            e.label = format!("{} (hidden under {under})", e.label);
         }
     }
     entries
@@ -298,12 +373,22 @@ impl Draw for PolarDiagram {
             || [self.beam_angle_deg, self.field_angle_deg]
                 .iter()
                 .any(|a| a.is_some_and(|a| a.is_finite() && a > 0.0));
-        if has_marks {
+        if has_marks && self.mark_style == MarkStyle::OnCurves {
+            for (name, filled) in [("beam edge (50 %)", true), ("field edge (10 %)", false)] {
+                entries.push(Entry {
+                    label: name.to_owned(),
+                    color: palette.text,
+                    stroke: Stroke::Solid,
+                    dot: Some(filled),
+                });
+            }
+        } else if has_marks {
             for (name, stroke) in [("beam", Stroke::Dashed), ("field", Stroke::Dotted)] {
                 entries.push(Entry {
                     label: name.to_owned(),
                     color: palette.accent,
                     stroke,
+                    dot: None,
                 });
             }
         }
@@ -338,7 +423,7 @@ impl Draw for PolarDiagram {
                 self.beam_angle_deg,
                 self.field_angle_deg,
             )?;
-        } else {
+        } else if self.mark_style == MarkStyle::Spokes {
             for mk in &self.angle_marks {
                 let Some(c) = self.curves.get(mk.curve) else {
                     continue;
@@ -369,6 +454,18 @@ impl Draw for PolarDiagram {
             let pixels: Vec<(i32, i32)> = pts.iter().map(|&p| disc.pixel(p)).collect();
             let colour = palette.curve(c.colour_index(k));
             frame::polyline(root, &m, pixels, colour, width, c.style.dash)?;
+        }
+        if self.mark_style == MarkStyle::OnCurves {
+            for (mk, c, value_at) in self.marks_on_curves(&hidden) {
+                let colour = palette.curve(c.colour_index(mk.curve));
+                for (edges, filled) in [(mk.beam_edges_deg, true), (mk.field_edges_deg, false)] {
+                    for e in edges.into_iter().flat_map(|(a, b)| [a, b]) {
+                        let Some(v) = value_at(e) else { continue };
+                        let at = disc.at(e, v.max(0.0) / layout.radius_max);
+                        frame::dot(root, &m, &palette, at, colour, filled)?;
+                    }
+                }
+            }
         }
         let max = self
             .max_marker
@@ -439,12 +536,29 @@ fn draw_half_labels<DB: DrawingBackend>(
 ) -> Result<()> {
     let (_, h) = frame::text_size(root, "C0", &style::text(m.tick(), &palette.text));
     let line = h + m.px(4.0);
-    let n = d.half_labels.len().min(d.curves.len()) as i32;
-    let left = (disc.cx - disc.radius).round() as i32;
-    let right = (disc.cx + disc.radius).round() as i32;
+    // One line per colour: the curves of one file in an overlay share a
+    // colour, and their halves one line, in the order of their dashes.
+    let mut groups: Vec<(usize, String, String)> = Vec::new();
+    for (k, (pos, neg)) in d.half_labels.iter().enumerate().take(d.curves.len()) {
+        let colour = d.curves[k].colour_index(k);
+        match groups.last_mut() {
+            Some((c, p, n)) if *c == colour => {
+                p.push_str(" · ");
+                p.push_str(pos);
+                n.push_str(" · ");
+                n.push_str(neg);
+            }
+            _ => groups.push((colour, pos.clone(), neg.clone())),
+        }
+    }
+    let n = groups.len() as i32;
+    // Out at the canvas's corners, clear of the angle labels near the disc
+    // (overlays' lines are long), or at the disc's sides when it is narrow.
+    let left = ((disc.cx - disc.radius).round() as i32).min(m.margin() * 2);
+    let right = ((disc.cx + disc.radius).round() as i32).max(m.width - m.margin() * 2);
     let bottom = (disc.cy + disc.radius).round() as i32;
-    for (k, (pos, neg)) in d.half_labels.iter().enumerate().take(n as usize) {
-        let colour = palette.curve(d.curves[k].colour_index(k));
+    for (k, (colour, pos, neg)) in groups.iter().enumerate() {
+        let colour = palette.curve(*colour);
         let text = style::text(m.tick(), &colour);
         let y = bottom - (n - k as i32 - 1) * line;
         frame::label(
@@ -580,7 +694,11 @@ fn draw_zoom<DB: DrawingBackend>(
         &tick,
         (HPos::Center, VPos::Top),
     )?;
-    for mk in &d.angle_marks {
+    for mk in d
+        .angle_marks
+        .iter()
+        .filter(|_| d.mark_style == MarkStyle::Spokes)
+    {
         let Some(c) = d.curves.get(mk.curve) else {
             continue;
         };
@@ -614,6 +732,19 @@ fn draw_zoom<DB: DrawingBackend>(
             m.stroke(2.0),
             c.style.dash,
         )?;
+    }
+    if d.mark_style == MarkStyle::OnCurves {
+        let hidden = d.hidden_curves();
+        for (mk, c, value_at) in d.marks_on_curves(&hidden) {
+            let colour = palette.curve(c.colour_index(mk.curve));
+            for (edges, filled) in [(mk.beam_edges_deg, true), (mk.field_edges_deg, false)] {
+                for e in edges.into_iter().flat_map(|(a, b)| [a, b]) {
+                    if let Some(v) = value_at(e).filter(|_| e.abs() <= half) {
+                        frame::dot(root, m, palette, to_px(e, v), colour, filled)?;
+                    }
+                }
+            }
+        }
     }
     Ok(())
 }

@@ -137,6 +137,17 @@ fn compare_draws_an_overlay_to_a_file_or_stdout() {
         "legend names the files"
     );
     assert!(svg.contains("wallwasher.ldt · C90–C270"));
+    // Each file's halves, its beam and field edges as dots, its angles in
+    // the notes (the wall-washer's as `info` gives them).
+    let texts: Vec<&str> = svg.lines().map(str::trim).collect();
+    assert_eq!(texts.iter().filter(|t| **t == "C0 · C90 →").count(), 2);
+    assert!(texts.contains(&"beam edge (50 %)") && texts.contains(&"field edge (10 %)"));
+    assert!(
+        texts.contains(
+            &"wallwasher.ldt: beam / field C0–C180 57.6° / 121.8°, C90–C270 66.7° / 143.9°"
+        ),
+        "{texts:?}"
+    );
     let r = ok(d, &["compare", &a, &b, "-o", "-", "--kind", "cartesian"]);
     assert!(
         r.stdout.starts_with("<svg"),
