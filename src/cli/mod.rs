@@ -158,6 +158,11 @@ pub(crate) fn read_stdin(format: Option<gonio::model::Format>) -> gonio::Result<
             limit_bytes: limit,
         });
     }
+    if bytes.iter().all(u8::is_ascii_whitespace) {
+        return Err(io(std::io::Error::other(
+            "stdin is empty: `-` reads a photometric file piped or redirected into gonio",
+        )));
+    }
     let sniffed = format.is_none();
     let Some(format) = format.or_else(|| gonio::format::sniff(&bytes)) else {
         return Err(io(std::io::Error::other(

@@ -43,6 +43,13 @@ fn stdin_errors_name_stdin_and_the_line() {
         r.first_err_line().starts_with("error: <stdin>: line 17"),
         "{r:?}"
     );
+    // Nothing on stdin (`cat missing.ies | gonio info -`): said so.
+    let r = run_stdin(d, &["info", "-"], b"");
+    assert!(
+        r.first_err_line()
+            .starts_with("error: <stdin>: stdin is empty"),
+        "{r:?}"
+    );
     let r = run_stdin(d, &["info", "-"], b"hello\nworld\n");
     assert_eq!(r.code, Some(1), "{r:?}");
     assert!(
