@@ -334,22 +334,35 @@ fn many(
             let p = plan.job.read()?;
             let converted = gonio::write(output, &p, options)
                 .with_context(|| format!("converting {}", input.display()))?;
-            Ok::<_, anyhow::Error>(converted.warnings().len())
+            let warnings: Vec<String> =
+                converted.warnings().iter().map(|w| w.to_string()).collect();
+            Ok::<_, anyhow::Error>(warnings)
         })
         .collect();
+    let quiet = super::quiet();
     let mut stdout = std::io::stdout().lock();
     let mut failed = 0usize;
     let mut first = None;
+    // The files' warnings, shown by default as for one file (the README
+    // promises them; -q silences), after the refusal line when there is one,
+    // so that stderr's first line is the error, as in every command.
+    let mut warning_lines = Vec::new();
     for (plan, result) in planned.iter().zip(results) {
         match result {
             Ok(warnings) => {
+                if !quiet {
+                    for w in &warnings {
+                        warning_lines.push(format!("warning: {}: {w}", plan.job.path.display()));
+                    }
+                }
                 if verbose {
                     if let Ok(output) = &plan.output {
                         writeln!(
                             stdout,
-                            "ok {} -> {} ({warnings} warnings)",
+                            "ok {} -> {} ({} warnings)",
                             plan.job.path.display(),
-                            output.display()
+                            output.display(),
+                            warnings.len()
                         )?;
                     }
                 }
@@ -366,6 +379,11 @@ fn many(
     if failed > 0 {
         let first = first.unwrap_or_default();
         eprintln!("{}", super::refused_line(failed, total, &first));
+    }
+    for line in &warning_lines {
+        eprintln!("{line}");
+    }
+    if failed > 0 {
         return Ok(ExitCode::FAILURE);
     }
     if verbose {

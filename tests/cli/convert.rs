@@ -93,7 +93,11 @@ fn convert_many_to_ies_succeeds_when_all_read() {
             ldt.to_str().unwrap(),
         ],
     );
-    assert!(r.stderr.is_empty(), "{r:?}");
+    // Only warnings (coarse grids), each naming its file.
+    assert!(
+        r.stderr.lines().all(|l| l.starts_with("warning: ")),
+        "{r:?}"
+    );
     let count = std::fs::read_dir(dir.path().join("out"))
         .expect("out")
         .count();
@@ -143,5 +147,21 @@ fn convert_shows_warnings_by_default_and_q_silences_them() {
     let r = ok(d, &["convert", "b.ies", "b.ldt"]);
     assert!(r.stderr.contains("warning: b.ies: "), "{r:?}");
     let q = ok(d, &["convert", "-q", "b.ies", "b2.ldt"]);
+    assert!(q.stderr.is_empty(), "{q:?}");
+    // A folder conversion shows each file's warnings too.
+    std::fs::create_dir(d.join("in")).expect("mkdir");
+    std::fs::copy(d.join("b.ies"), d.join("in/b.ies")).expect("copy");
+    let r = ok(d, &["convert", "--to", "ldt", "--out-dir", "out", "in"]);
+    let line = format!(
+        "warning: {}: type B photometry resampled",
+        d.join("in/b.ies").display()
+    );
+    let line = line.replace(&format!("{}/", d.display()), "");
+    assert!(r.stderr.contains(&line), "{line}\n{r:?}");
+    assert!(d.join("out/b.ldt").is_file());
+    let q = ok(
+        d,
+        &["-q", "convert", "--to", "ldt", "--out-dir", "out2", "in"],
+    );
     assert!(q.stderr.is_empty(), "{q:?}");
 }
