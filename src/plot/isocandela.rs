@@ -312,9 +312,14 @@ impl Draw for IsocandelaDiagram {
             }
         }
 
-        // Isocandela lines, the half maximum heavier, each labelled.
+        // Isocandela lines, the half maximum heavier, each labelled where
+        // the label is farthest from the marks and the labels placed before.
         let range = (self.along_range_mh, self.across_range_mh);
-        for (k, (level, text)) in self.levels.iter().enumerate() {
+        let mut taken: Vec<(f64, f64)> = [Some((0.0, 0.0)), self.max_point, self.reach_point]
+            .into_iter()
+            .flatten()
+            .collect();
+        for (level, text) in &self.levels {
             let half = self
                 .half_max_candela
                 .is_some_and(|h| (h - level).abs() <= 1e-9 * h.abs());
@@ -333,12 +338,8 @@ impl Draw for IsocandelaDiagram {
                 ))
                 .map_err(drawing_error)?;
             }
-            if let Some(line) = lines
-                .iter()
-                .filter(|l| !l.is_empty())
-                .max_by_key(|l| l.len())
-            {
-                let at = line[(line.len() * (1 + 2 * k) / 11).min(line.len() - 1)];
+            if let Some(at) = label_place(&lines, &taken, range) {
+                taken.push(at);
                 frame::boxed_label(
                     root,
                     text,
@@ -389,4 +390,68 @@ impl Draw for IsocandelaDiagram {
     }
 }
 
+/// Where to label an isocandela line: of the points of its longest piece
+/// (a dozen along it, away from the frame's edges), the one farthest from
+/// the `taken` points (the luminaire, the marked points, earlier labels), MH.
+fn label_place(
+    lines: &[Vec<(f64, f64)>],
+    taken: &[(f64, f64)],
+    ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
+) -> Option<(f64, f64)> {
+    let line = lines
+        .iter()
+        .filter(|l| !l.is_empty())
+        .max_by_key(|l| l.len())?;
+    let margin = 0.3;
+    let inside = |&(x, y): &(f64, f64)| {
+        x > x0 + margin && x < x1 - margin && y > y0 + margin && y < y1 - margin
+    };
+    let clearance = |p: (f64, f64)| {
+        taken
+            .iter()
+            .map(|q| (p.0 - q.0).hypot(p.1 - q.1))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let candidates: Vec<(f64, f64)> = (0..12)
+        .map(|i| line[(line.len() * (2 * i + 1) / 24).min(line.len() - 1)])
+        .filter(inside)
+        .collect();
+    let pool = if candidates.is_empty() {
+        vec![line[line.len() / 2]]
+    } else {
+        candidates
+    };
+    pool.into_iter()
+        .max_by(|a, b| clearance(*a).total_cmp(&clearance(*b)))
+}
+
 output_methods!(IsocandelaDiagram);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A label goes where it is clear of the marks and the labels before it.
+    #[test]
+    fn labels_keep_clear_of_marks_and_each_other() {
+        let circle: Vec<(f64, f64)> = (0..=240)
+            .map(|i| {
+                let a = f64::from(i) * std::f64::consts::TAU / 240.0;
+                (2.0 * a.cos(), 1.0 + 1.5 * a.sin())
+            })
+            .collect();
+        let frame = ((-6.5, 6.5), (-3.0, 5.0));
+        let lines = vec![circle];
+        // The maximum on the right of the ring: the label goes to its left.
+        let at = label_place(&lines, &[(2.0, 1.0)], frame).unwrap();
+        assert!(at.0 < -1.5, "{at:?}");
+        // With that taken too, the next label keeps clear of both.
+        let next = label_place(&lines, &[(2.0, 1.0), at], frame).unwrap();
+        let gap = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1);
+        assert!(
+            gap(next, at) > 1.5 && gap(next, (2.0, 1.0)) > 1.5,
+            "{next:?}"
+        );
+        assert!(label_place(&[], &[], frame).is_none());
+    }
+}

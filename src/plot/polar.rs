@@ -428,6 +428,11 @@ impl Draw for PolarDiagram {
                 let Some(c) = self.curves.get(mk.curve) else {
                     continue;
                 };
+                // A hidden curve's marks are those of the curve over it,
+                // which are drawn in its colour.
+                if hidden.get(mk.curve).is_some_and(Option::is_some) {
+                    continue;
+                }
                 let colour = palette.curve(c.colour_index(mk.curve));
                 for (edges, dash) in [
                     (mk.beam_edges_deg, Stroke::Dashed),
@@ -1068,6 +1073,41 @@ mod tests {
             assert_eq!(count(&plain, text), disc, "{text}");
             assert_eq!(count(&zoomed, text), disc + 1, "{text}");
         }
+    }
+
+    /// The spokes of a hidden curve are not drawn over those of the curve
+    /// that hides it (they are the same edges, in another colour).
+    #[test]
+    fn a_hidden_curve_draws_no_spokes() {
+        let curve = |label: &str| PolarCurve {
+            label: label.into(),
+            points: cos_n(2, 1000.0),
+            ..PolarCurve::default()
+        };
+        let marks = |k| AngleMarks {
+            curve: k,
+            beam_edges_deg: Some((-45.0, 45.0)),
+            field_edges_deg: Some((-70.0, 70.0)),
+        };
+        let d = PolarDiagram {
+            value_unit: "cd".into(),
+            curves: vec![curve("C0–C180"), curve("C90–C270")],
+            angle_marks: vec![marks(0), marks(1)],
+            ..PolarDiagram::default()
+        };
+        let svg = d.render_svg(&PlotOptions::default()).unwrap();
+        let palette = super::super::Theme::Light.palette();
+        let hex =
+            |c: plotters::style::RGBColor| format!("stroke=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+        let strokes = |c| svg.lines().filter(|l| l.contains(&hex(c))).count();
+        // The first curve: itself, its four spokes and its legend sample;
+        // the hidden one: only its legend sample.
+        assert!(
+            strokes(palette.curve(0)) >= 6,
+            "{}",
+            strokes(palette.curve(0))
+        );
+        assert_eq!(strokes(palette.curve(1)), 1);
     }
 
     #[test]
