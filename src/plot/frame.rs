@@ -509,7 +509,7 @@ pub(crate) fn ticks<DB: DrawingBackend>(
             mark_style,
         ))
         .map_err(drawing_error)?;
-        let text = ticks::format_with_step(y, ya.step);
+        let text = ticks::group_thousands(&ticks::format_with_step(y, ya.step));
         label(
             root,
             &text,

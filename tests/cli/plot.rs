@@ -224,3 +224,43 @@ fn every_diagram_says_when_values_are_normalised() {
     let html = std::fs::read_to_string(d.join("sheet.html")).unwrap();
     assert!(html.contains("<svg") && !html.contains("normalised"));
 }
+
+/// A narrow, bright spot (about 2.6 million cd): the polar rings are in
+/// kcd, the enlarged panel has them as its value axis, and the Cartesian
+/// intensity axis groups thousands; no tick reads `2500000`.
+#[test]
+fn a_bright_spot_reads_in_kcd_and_grouped_thousands() {
+    let dir = tmp();
+    let d = dir.path();
+    synth(
+        d,
+        &[
+            "warn",
+            "--lumens",
+            "40000",
+            "--exponent",
+            "400",
+            "--step",
+            "0.25",
+            "-o",
+            "bright.ies",
+        ],
+    );
+    let peak = sample(d, &["bright.ies", "--c", "0", "--gamma", "0"]);
+    assert!((2.0e6..3.0e6).contains(&peak), "{peak}");
+    let texts = |kind: &str| -> Vec<String> {
+        let svg = ok(d, &["plot", "bright.ies", "--kind", kind, "-o", "-"]).stdout;
+        svg.lines().map(|l| l.trim().to_owned()).collect()
+    };
+    let long_number = |t: &String| t.len() >= 5 && t.chars().all(|c| c.is_ascii_digit());
+    let polar = texts("polar");
+    assert!(polar.iter().any(|t| t.ends_with(" kcd")), "{polar:?}");
+    assert!(polar.iter().any(|t| t.starts_with("beam enlarged")));
+    // The panel repeats the disc's ring labels.
+    let outer = polar.iter().find(|t| t.ends_with(" kcd")).unwrap();
+    assert_eq!(polar.iter().filter(|t| *t == outer).count(), 2, "{outer}");
+    assert!(!polar.iter().any(long_number), "{polar:?}");
+    let cartesian = texts("cartesian");
+    assert!(cartesian.iter().any(|t| t == "1,000,000"), "{cartesian:?}");
+    assert!(!cartesian.iter().any(long_number), "{cartesian:?}");
+}
