@@ -98,8 +98,8 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let options = match &args.plot {
         Some(path) => {
-            gonio::plot::ImageFormat::from_path(path)?;
             super::check_output_path(path, "--plot", &args.file)?;
+            gonio::plot::ImageFormat::from_path(path)?;
             // An isolux map needs a 2 × 2 grid; refuse before any CSV is written.
             if args.x.n < 2 || args.y.n < 2 {
                 bail!(

@@ -102,11 +102,10 @@ pub(crate) fn output_format(
             ImageArg::Png => ImageFormat::Png,
         });
     }
-    let format = ImageFormat::from_path(path)?;
     for input in inputs {
         super::check_output_path(path, "-o", input)?;
     }
-    Ok(format)
+    Ok(ImageFormat::from_path(path)?)
 }
 
 /// Renders through `render` and writes the bytes to `path` atomically, or to

@@ -79,8 +79,8 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
             let [input] = args.inputs.as_slice() else {
                 bail!("-o writes the report of one file; use --out-dir DIR for several");
             };
-            ReportFormat::from_path(output)?;
             super::check_output_path(output, "-o", input)?;
+            ReportFormat::from_path(output)?;
             let p = super::read(input)?;
             Report::of(&p, &label(input))?
                 .write(output, &options)

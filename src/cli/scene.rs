@@ -128,6 +128,9 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(dir) = &out_dir {
         super::check_out_dir(dir)?;
     }
+    if let Some(path) = args.output.as_deref().filter(|p| !super::is_stdio(p)) {
+        super::check_output_path(path, "-o", &scene_path)?;
+    }
     let spec = SceneSpec::from_file_with(&scene_path, super::read_options().max_file_bytes)?;
     // The library hands the loader's error back unchanged; remember which
     // file failed so the message can name the scene entry that asked for it.

@@ -156,6 +156,8 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
     std::fs::write(d.join("plain.txt"), b"x").unwrap();
     let file = fixtures().join("downlight.ies");
     let file = file.to_str().unwrap();
+    let scene = fixtures().join("office.toml").display().to_string();
+    let road = fixtures().join("road.toml").display().to_string();
     // -o given a folder: the same message from every command.
     for args in [
         &["convert", file, "-o", "folder"][..],
@@ -172,6 +174,11 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
             "folder",
         ],
         &["shape", file, "--cone-deg", "30", "-o", "folder"],
+        &["plot", file, "-o", "folder"],
+        &["compare", file, file, "-o", "folder"],
+        &["report", file, "-o", "folder"],
+        &["scene", &scene, "-o", "folder"],
+        &["road", &road, "-o", "folder"],
     ] {
         let line = fails(d, args);
         assert!(
@@ -183,12 +190,10 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
     let line = fails(d, &["convert", "--to", "ldt", "-o", "folder", file, file]);
     assert!(line.contains("--out-dir DIR"), "{line}");
     // --out-dir given a file.
-    let scene = fixtures().join("office.toml");
-    let scene = scene.to_str().unwrap();
     for args in [
         &["convert", "--to", "ldt", "--out-dir", "plain.txt", file][..],
         &["report", "--out-dir", "plain.txt", file],
-        &["scene", scene, "--out-dir", "plain.txt"],
+        &["scene", &scene, "--out-dir", "plain.txt"],
     ] {
         let line = fails(d, args);
         assert!(
@@ -197,7 +202,7 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
         );
     }
     // --out-dir given stdout.
-    let line = fails(d, &["scene", scene, "--out-dir", "-"]);
+    let line = fails(d, &["scene", &scene, "--out-dir", "-"]);
     assert!(line.contains("--out-dir names a folder"), "{line}");
     // --out-dir needs --to.
     let line = fails(d, &["convert", "--out-dir", "folder", file]);
