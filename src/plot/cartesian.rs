@@ -30,18 +30,30 @@ pub enum Dash {
     Dashed,
     /// Short dashes (dots).
     Dotted,
+    /// Long dashes with a dot between them.
+    DashDot,
 }
 
 impl Dash {
     /// The pattern for number `index` of a series of curves told apart by
-    /// dash (solid, dashed, dotted, cycled).
+    /// dash (solid, dashed, dotted, dash-dot, cycled): enough for the four
+    /// half-planes of two plane pairs in a Cartesian overlay.
     #[must_use]
     pub const fn nth(index: usize) -> Dash {
-        match index % 3 {
+        match index % 4 {
             0 => Dash::Solid,
             1 => Dash::Dashed,
-            _ => Dash::Dotted,
+            2 => Dash::Dotted,
+            _ => Dash::DashDot,
         }
+    }
+
+    /// The names of the first `n` patterns of [`Dash::nth`], for a caption:
+    /// `solid, dashed, dotted`.
+    #[must_use]
+    pub fn names(n: usize) -> String {
+        const NAMES: [&str; 4] = ["solid", "dashed", "dotted", "dash-dot"];
+        NAMES[..n.clamp(1, 4)].join(", ")
     }
 }
 

@@ -456,11 +456,22 @@ pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram
         d.max_marker = Some((a, v));
         d.max_label = Some(place);
     }
+    let per_file = curves_per_file(&d.curves, files.len());
     d.subtitle = Some(format!(
-        "{} files, planes in dashes: solid, dashed, dotted",
-        files.len()
+        "{} files, planes in dashes: {}",
+        files.len(),
+        Dash::names(per_file)
     ));
     d
+}
+
+/// The most curves any one of `files` files has in an overlay (a file's
+/// curves share its colour slot).
+fn curves_per_file(curves: &[Curve], files: usize) -> usize {
+    (0..files)
+        .map(|i| curves.iter().filter(|c| c.style.colour == Some(i)).count())
+        .max()
+        .unwrap_or(1)
 }
 
 /// The signed-angle range of the plane at `c_deg` that `p` stores: for type
@@ -607,11 +618,13 @@ pub fn cartesian_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> Cartesia
         [k] => x_label(*k),
         _ => "angle from the nadir or the beam axis (degrees)",
     };
+    let per_file = curves_per_file(&curves, files.len());
     CartesianPlot {
         title: spec.title.clone().unwrap_or_else(|| "comparison".into()),
         subtitle: Some(format!(
-            "{} files, planes in dashes: solid, dashed, dotted",
-            files.len()
+            "{} files, planes in dashes: {}",
+            files.len(),
+            Dash::names(per_file)
         )),
         x_label: x_label.into(),
         y_label: format!("luminous intensity ({unit_name})"),
@@ -828,6 +841,20 @@ mod tests {
             y - x
         };
         assert!(width(2) > width(3) + 5.0, "{} {}", width(2), width(3));
+        // The Cartesian overlay tells a file's four half-planes apart.
+        let c = cartesian_overlay(&files, &DiagramSpec::default());
+        let dashes: Vec<crate::plot::Dash> = c.curves[..4].iter().map(|c| c.style.dash).collect();
+        assert!(
+            (0..4).all(|i| (0..i).all(|j| dashes[i] != dashes[j])),
+            "{dashes:?}"
+        );
+        assert!(
+            c.subtitle
+                .as_deref()
+                .is_some_and(|s| s.ends_with("solid, dashed, dotted, dash-dot")),
+            "{:?}",
+            c.subtitle
+        );
         // The angles go to the notes, per file, not to the caption.
         assert!(d.caption().iter().all(|l| !l.contains("beam")));
         assert!(

@@ -226,13 +226,59 @@ pub(crate) fn curve_entries(palette: &Palette, curves: &[Curve]) -> Vec<Entry> {
 /// How a legend entry's sample line is drawn.
 pub(crate) type Stroke = Dash;
 
-/// The dash and gap lengths, in device pixels, of a dashed pattern.
-pub(crate) fn dash_lengths(m: &Metrics, dash: Dash) -> Option<(i32, i32)> {
+/// The on and off lengths, in device pixels, of a dash pattern, repeated
+/// along the line (none for a solid line).
+fn dash_pattern(m: &Metrics, dash: Dash) -> Vec<f64> {
+    let px = |v: f64| f64::from(m.px(v).max(1));
     match dash {
-        Dash::Solid => None,
-        Dash::Dashed => Some((m.px(12.0).max(1), m.px(6.0).max(1))),
-        Dash::Dotted => Some((m.px(3.0).max(1), m.px(5.0).max(1))),
+        Dash::Dashed => vec![px(12.0), px(6.0)],
+        Dash::Dotted => vec![px(3.0), px(5.0)],
+        Dash::DashDot => vec![px(12.0), px(5.0), px(3.0), px(5.0)],
+        _ => Vec::new(),
     }
+}
+
+/// The "on" pieces of `pixels` under the repeated on/off `pattern`,
+/// measured along the line.
+fn dashed_pieces(pixels: &[(i32, i32)], pattern: &[f64]) -> Vec<Vec<(i32, i32)>> {
+    let mut pieces = Vec::new();
+    if pattern.is_empty() || pattern.iter().any(|l| *l <= 0.0) {
+        return vec![pixels.to_vec()];
+    }
+    let (mut k, mut left) = (0usize, pattern[0]);
+    let mut current: Vec<(i32, i32)> = pixels.first().copied().into_iter().collect();
+    for w in pixels.windows(2) {
+        let (a, b) = (
+            (f64::from(w[0].0), f64::from(w[0].1)),
+            (f64::from(w[1].0), f64::from(w[1].1)),
+        );
+        let length = (b.0 - a.0).hypot(b.1 - a.1);
+        let mut at = 0.0;
+        while length - at > left {
+            at += left;
+            let t = at / length;
+            let p = (
+                (a.0 + t * (b.0 - a.0)).round() as i32,
+                (a.1 + t * (b.1 - a.1)).round() as i32,
+            );
+            if k % 2 == 0 {
+                current.push(p);
+                pieces.push(std::mem::take(&mut current));
+            } else {
+                current = vec![p];
+            }
+            k = (k + 1) % pattern.len();
+            left = pattern[k];
+        }
+        left -= length - at;
+        if k % 2 == 0 {
+            current.push(w[1]);
+        }
+    }
+    if current.len() > 1 {
+        pieces.push(current);
+    }
+    pieces
 }
 
 /// Draws a polyline of device pixels in `colour`, `width` wide, dashed as
@@ -246,9 +292,14 @@ pub(crate) fn polyline<DB: DrawingBackend>(
     dash: Dash,
 ) -> Result<()> {
     let style = colour.stroke_width(width);
-    match dash_lengths(m, dash) {
-        None => root.draw(&PathElement::new(pixels, style)),
-        Some((on, off)) => root.draw(&DashedPathElement::new(pixels, on, off, style)),
+    match dash_pattern(m, dash).as_slice() {
+        [] => root.draw(&PathElement::new(pixels, style)),
+        &[on, off] => root.draw(&DashedPathElement::new(
+            pixels, on as u32, off as u32, style,
+        )),
+        pattern => dashed_pieces(&pixels, pattern)
+            .into_iter()
+            .try_for_each(|piece| root.draw(&PathElement::new(piece, style))),
     }
     .map_err(drawing_error)
 }
@@ -519,4 +570,33 @@ pub(crate) fn ticks<DB: DrawingBackend>(
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A dash-dot line is cut into the pattern's "on" pieces, measured
+    /// along the line across its corners.
+    #[test]
+    fn dashed_pieces_follow_the_pattern_along_the_line() {
+        // An L: 60 px right, then 30 px down.
+        let line = [(0, 0), (60, 0), (60, 30)];
+        let pieces = dashed_pieces(&line, &[12.0, 5.0, 3.0, 5.0]);
+        let length = |p: &[(i32, i32)]| -> f64 {
+            p.windows(2)
+                .map(|w| f64::from(w[1].0 - w[0].0).hypot(f64::from(w[1].1 - w[0].1)))
+                .sum()
+        };
+        // Period 25 over 90 px: on 0–12, 17–20, 25–37, 42–45, 50–62 (across
+        // the corner), 67–70, 75–87.
+        let lengths: Vec<f64> = pieces.iter().map(|p| length(p)).collect();
+        assert_eq!(lengths.len(), 7, "{pieces:?}");
+        for (got, want) in lengths.iter().zip([12.0, 3.0, 12.0, 3.0, 12.0, 3.0, 12.0]) {
+            assert!((got - want).abs() <= 1.5, "{lengths:?}");
+        }
+        assert_eq!(pieces[4], vec![(50, 0), (60, 0), (60, 2)]);
+        // No pattern: the line itself.
+        assert_eq!(dashed_pieces(&line, &[]), vec![line.to_vec()]);
+    }
 }
