@@ -500,7 +500,8 @@ impl Draw for PolarDiagram {
 /// (right-hand ones only when the zoomed panel takes the upper left).
 fn ring_label_ray(layout: &PolarLayout, zoom: bool) -> f64 {
     let candidates: Vec<f64> = if zoom {
-        vec![157.5, 142.5, 127.5, 112.5]
+        // Right of the top only: the panel holds the upper left.
+        vec![172.5, 157.5, 142.5, 127.5, 112.5]
     } else {
         [172.5, 157.5, 142.5, 127.5, 112.5]
             .into_iter()
@@ -598,7 +599,13 @@ fn draw_zoom<DB: DrawingBackend>(
     half: f64,
 ) -> Result<()> {
     let r = disc.radius;
-    let (x0, x1) = (disc.cx - r * 1.02, disc.cx - r * 0.08);
+    // Out to the canvas margin on the left, so that the panel covers the
+    // 120° and 150° labels whole rather than leaving a digit showing.
+    let angle_tick = style::text(m.tick(), &palette.muted);
+    let (aw, ah) = frame::text_size(root, "150°", &angle_tick);
+    let label_reach = f64::from(aw) + f64::from(ah) * 0.9 + f64::from(m.px(6.0));
+    let x0 = (disc.cx - r - label_reach).max(f64::from(m.margin()));
+    let x1 = disc.cx - r * 0.08;
     let (y0, y1) = (disc.cy - r * 1.02, disc.cy - r * 0.2);
     let tick = style::text(m.tick() * 0.85, &palette.muted);
     let (_, th) = frame::text_size(root, "0°", &tick);
