@@ -583,33 +583,59 @@ fn levels_step(levels: &[f64]) -> f64 {
 
 /// Where the label of contour number `k` may go, best first: spots along
 /// each of its lines (longest first), starting at a position that turns with
-/// `k` so labels of nested loops do not stack, away from the border.
+/// `k` so labels of nested loops do not stack, away from the border; then,
+/// for a level whose lines all hug the border (arcs in the corners of a
+/// floor), spots nearer to it, so that every drawn level gets its label.
 fn label_spots(
     lines: &[Vec<(f64, f64)>],
     k: usize,
     xr: (f64, f64),
     yr: (f64, f64),
 ) -> Vec<(f64, f64)> {
-    let inside = |&(x, y): &(f64, f64)| {
+    let within = |&(x, y): &(f64, f64), margin: f64| {
         let (fx, fy) = ((x - xr.0) / (xr.1 - xr.0), (y - yr.0) / (yr.1 - yr.0));
-        (0.06..=0.94).contains(&fx) && (0.06..=0.94).contains(&fy)
+        let span = margin..=1.0 - margin;
+        span.contains(&fx) && span.contains(&fy)
     };
     let mut sorted: Vec<&Vec<(f64, f64)>> = lines.iter().filter(|l| l.len() >= 2).collect();
     sorted.sort_by_key(|l| std::cmp::Reverse(l.len()));
-    let mut spots = Vec::new();
-    for line in sorted {
+    let along = |line: &[(f64, f64)]| -> Vec<(f64, f64)> {
         let n = line.len();
-        spots.extend(
-            (0..24)
-                .map(|t| {
-                    let frac = (0.125 + 0.29 * k as f64 + t as f64 / 24.0).fract();
-                    line[((frac * n as f64) as usize).min(n - 1)]
-                })
-                .filter(inside),
-        );
+        (0..24)
+            .map(|t| {
+                let frac = (0.125 + 0.29 * k as f64 + f64::from(t) / 24.0).fract();
+                line[((frac * n as f64) as usize).min(n - 1)]
+            })
+            .collect()
+    };
+    let mut spots: Vec<(f64, f64)> = sorted
+        .iter()
+        .flat_map(|line| along(line))
+        .filter(|p| within(p, BORDER_MARGIN))
+        .collect();
+    if spots.is_empty() {
+        // Short arcs across a corner have few points, mostly on the border:
+        // their segments' midpoints too.
+        for line in &sorted {
+            let mids = line
+                .windows(2)
+                .map(|w| (0.5 * (w[0].0 + w[1].0), 0.5 * (w[0].1 + w[1].1)));
+            spots.extend(
+                line.iter()
+                    .copied()
+                    .chain(mids)
+                    .filter(|p| within(p, BORDER_MARGIN_NEAR)),
+            );
+        }
     }
     spots
 }
+
+/// How far from the border (a fraction of the plot's side) contour labels
+/// are placed by preference.
+const BORDER_MARGIN: f64 = 0.06;
+/// How near the border a label may go when its level has no line farther in.
+const BORDER_MARGIN_NEAR: f64 = 0.025;
 
 /// Whether two pixel rectangles (left, top, width, height) share any area.
 fn overlaps(a: Rect, b: Rect) -> bool {
@@ -704,6 +730,33 @@ output_methods!(IsoluxMap);
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A level drawn only as a short arc across a corner of the floor (the
+    /// darkest level of four downlights) still gets a place for its label,
+    /// and a line well inside keeps its spots away from the border.
+    #[test]
+    fn a_corner_arc_gets_a_label_spot() {
+        let (xr, yr) = ((0.0, 6.0), (0.0, 6.0));
+        let arc = vec![(0.405, 0.0), (0.25, 0.14), (0.14, 0.25), (0.0, 0.405)];
+        let spots = label_spots(&[arc], 0, xr, yr);
+        assert!(!spots.is_empty());
+        for (x, y) in &spots {
+            assert!(x / 6.0 >= BORDER_MARGIN_NEAR && y / 6.0 >= BORDER_MARGIN_NEAR);
+        }
+        let ring: Vec<(f64, f64)> = (0..=40)
+            .map(|i| {
+                let a = f64::from(i) * std::f64::consts::TAU / 40.0;
+                (3.0 + 2.0 * a.cos(), 3.0 + 2.0 * a.sin())
+            })
+            .collect();
+        let spots = label_spots(&[ring], 1, xr, yr);
+        assert!(spots.len() > 10);
+        assert!(
+            spots
+                .iter()
+                .all(|(x, y)| (0.9..=5.1).contains(x) && (0.9..=5.1).contains(y))
+        );
+    }
 
     fn map(nx: usize, ny: usize, values: Vec<f64>) -> IsoluxMap {
         IsoluxMap {
