@@ -158,6 +158,11 @@ pub(crate) fn read_stdin(format: Option<gonio::model::Format>) -> gonio::Result<
             limit_bytes: limit,
         });
     }
+    if bytes.iter().all(u8::is_ascii_whitespace) {
+        return Err(io(std::io::Error::other(
+            "stdin is empty: `-` reads a photometric file piped or redirected into gonio",
+        )));
+    }
     let sniffed = format.is_none();
     let Some(format) = format.or_else(|| gonio::format::sniff(&bytes)) else {
         return Err(io(std::io::Error::other(
@@ -218,12 +223,12 @@ enum Command {
     Scene(scene::Args),
     /// Draw a polar or cartesian goniometric diagram (SVG or PNG) of one file or several overlaid.
     #[command(
-        after_help = "Examples:\n  gonio plot fixtures/wallwasher.ldt -o polar.svg\n  gonio plot fixtures/wallwasher.ldt --kind cartesian --planes 0,45,90 -o cartesian.png\n  gonio plot fixtures/downlight.ies fixtures/wallwasher.ldt -o overlay.svg"
+        after_help = "Examples:\n  gonio plot fixtures/wallwasher.ldt -o polar.svg\n  gonio plot fixtures/wallwasher.ldt --kind cartesian --planes 0,45,90 -o cartesian.png\n  gonio plot fixtures/downlight.ies fixtures/wallwasher.ldt -o overlay.svg\n  gonio convert fixtures/wallwasher.ldt - --to ies | gonio plot - -o polar.png"
     )]
     Plot(plot::Args),
     /// Compare files: flux, maximum, beam, field, LOR, flux code and intensities, with overlaid diagrams.
     #[command(
-        after_help = "Examples:\n  gonio compare fixtures/downlight.ies fixtures/wallwasher.ldt\n  gonio compare a.ies a-converted.ldt --format json\n  gonio compare a.ies b.ldt --kind cartesian -o overlay.png"
+        after_help = "Examples:\n  gonio compare fixtures/downlight.ies fixtures/wallwasher.ldt\n  gonio compare a.ies a-converted.ldt --format json\n  gonio compare a.ies b.ldt --kind cartesian -o overlay.png\n  gonio convert fixtures/wallwasher.ldt - --to ies | gonio compare fixtures/wallwasher.ldt -"
     )]
     Compare(compare::Args),
     /// Export an intensity map for renderers (octahedral or equirectangular PFM).
@@ -603,7 +608,7 @@ pub(crate) enum ThemeArg {
     Dark,
 }
 
-/// Size and theme of plots, shared by `plot`, `grid --plot` and `scene --plot`.
+/// Size and theme of plots, shared by `plot`, `grid --plot` and `scene --out-dir`.
 #[derive(Debug, Clone, clap::Args)]
 pub(crate) struct PlotLook {
     /// Image size in pixels, `W,H` (e.g. `640,480`). By default 1000,1000,
@@ -643,7 +648,7 @@ impl PlotLook {
     }
 }
 
-/// Contour levels of isolux maps, shared by `grid --plot` and `scene --plot`.
+/// Contour levels of isolux maps, shared by `grid --plot` and `scene --out-dir`.
 #[derive(Debug, Clone, clap::Args)]
 pub(crate) struct IsoluxLevels {
     /// Contour levels of the isolux map, in its unit (e.g. `50,100,200,500`).

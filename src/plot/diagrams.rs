@@ -342,7 +342,33 @@ pub fn polar_diagram(p: &Photometry, sampler: &Sampler, spec: &DiagramSpec) -> P
         field_angle_deg: beam.map(|b| b.average_field_deg),
         angle_marks,
         notes: note.into_iter().collect(),
+        mark_style: super::MarkStyle::Spokes,
     }
+}
+
+/// The isocandela diagram of `p` (street side toward `street_side_c_deg`)
+/// in the unit the spec asks for: candela, or cd/klm with a caption line
+/// saying what the values were normalised to (1000 lamp lumens, or the
+/// luminaire flux for absolute photometry), as the polar and Cartesian
+/// diagrams say it. The title is the luminaire's, else the spec's.
+///
+/// Refuses a non-finite angle with [`crate::Error::Argument`].
+pub fn isocandela_plot(
+    p: &Photometry,
+    sampler: &Sampler,
+    street_side_c_deg: f64,
+    spec: &DiagramSpec,
+) -> crate::error::Result<super::IsocandelaDiagram> {
+    let (scale, unit_name, note) = unit(p, spec.per_kilolumen);
+    let mut d = super::isocandela::isocandela_in(
+        sampler,
+        street_side_c_deg,
+        &title(p, spec),
+        scale,
+        unit_name,
+    )?;
+    d.caption.extend(note);
+    Ok(d)
 }
 
 /// One file of an overlay: its photometry, sampler and legend name.
@@ -357,12 +383,15 @@ pub struct Overlaid<'a> {
 }
 
 /// Polar curves of several files on one disc: a colour per file, a dash per
-/// plane, named `file · plane`; the highest maximum marked, each file's
-/// beam and field in the caption.
+/// plane, named `file · plane`, each file's halves named in its colour; the
+/// highest maximum marked; every curve's beam and field edges as dots on it
+/// ([`MarkStyle::OnCurves`](super::MarkStyle::OnCurves)), with each file's
+/// angles in the notes; an enlarged panel when every beam is narrow.
 #[must_use]
 pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram {
     let mut d = PolarDiagram {
         title: spec.title.clone().unwrap_or_else(|| "comparison".into()),
+        mark_style: super::MarkStyle::OnCurves,
         ..PolarDiagram::default()
     };
     let mut best: Option<(f64, f64, String)> = None;
@@ -392,21 +421,31 @@ pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram
                 best = Some((a, v, format!("{place} ({})", f.name)));
             }
         }
-        let beams: Vec<String> = d.curves[first..]
+        let marks: Vec<AngleMarks> = (first..d.curves.len())
+            .map(|k| marks_of(k, &d.curves[k].points))
+            .collect();
+        let width = |e: Option<(f64, f64)>| e.map(|(a, b)| format!("{:.1}°", (b - a).abs()));
+        let beams: Vec<String> = marks
             .iter()
             .zip(&planes)
-            .filter_map(|(c, &q)| {
-                let (a, b) = edges(&c.points, crate::metrics::BEAM_FRACTION)?;
-                Some(format!("{} {:.1}°", plane_label(kind, q), (b - a).abs()))
+            .filter_map(|(mk, &q)| {
+                let text = match (width(mk.beam_edges_deg), width(mk.field_edges_deg)) {
+                    (Some(b), Some(f)) => format!("{b} / {f}"),
+                    (Some(b), None) => b,
+                    _ => return None,
+                };
+                Some(format!("{} {text}", plane_label(kind, q)))
             })
             .collect();
         if !beams.is_empty() {
             d.notes.insert(
                 i.min(d.notes.len()),
-                format!("{}: beam {}", f.name, beams.join(", ")),
+                format!("{}: beam / field {}", f.name, beams.join(", ")),
             );
         }
+        d.angle_marks.extend(marks);
     }
+    d.zoom_half_deg = zoom_for(&d.angle_marks);
     units.dedup();
     d.value_unit = if units.len() == 1 {
         units[0].into()
@@ -417,14 +456,22 @@ pub fn polar_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> PolarDiagram
         d.max_marker = Some((a, v));
         d.max_label = Some(place);
     }
-    // Only the first file's halves are named; the others use the same planes.
-    let per_file = spec.planes_deg.len().max(1);
-    d.half_labels.truncate(per_file);
+    let per_file = curves_per_file(&d.curves, files.len());
     d.subtitle = Some(format!(
-        "{} files, planes in dashes: solid, dashed, dotted",
-        files.len()
+        "{} files, planes in dashes: {}",
+        files.len(),
+        Dash::names(per_file)
     ));
     d
+}
+
+/// The most curves any one of `files` files has in an overlay (a file's
+/// curves share its colour slot).
+fn curves_per_file(curves: &[Curve], files: usize) -> usize {
+    (0..files)
+        .map(|i| curves.iter().filter(|c| c.style.colour == Some(i)).count())
+        .max()
+        .unwrap_or(1)
 }
 
 /// The signed-angle range of the plane at `c_deg` that `p` stores: for type
@@ -571,11 +618,13 @@ pub fn cartesian_overlay(files: &[Overlaid<'_>], spec: &DiagramSpec) -> Cartesia
         [k] => x_label(*k),
         _ => "angle from the nadir or the beam axis (degrees)",
     };
+    let per_file = curves_per_file(&curves, files.len());
     CartesianPlot {
         title: spec.title.clone().unwrap_or_else(|| "comparison".into()),
         subtitle: Some(format!(
-            "{} files, planes in dashes: solid, dashed, dotted",
-            files.len()
+            "{} files, planes in dashes: {}",
+            files.len(),
+            Dash::names(per_file)
         )),
         x_label: x_label.into(),
         y_label: format!("luminous intensity ({unit_name})"),
@@ -716,6 +765,123 @@ mod tests {
             Some(("along u (m)".into(), "height z (m)".into()))
         );
         assert!((m.x_range_m.1 - 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn isocandela_in_cd_per_klm_scales_values_and_levels_and_says_so() {
+        let p = crate::synth::warn_spot(2000.0, 4.0, 1.0).unwrap();
+        let s = Sampler::new(&p);
+        let street = crate::rating::roadway::DEFAULT_STREET_SIDE_C_DEG;
+        let cd = isocandela_plot(&p, &s, street, &DiagramSpec::default()).unwrap();
+        let spec = DiagramSpec {
+            per_kilolumen: true,
+            ..DiagramSpec::default()
+        };
+        let klm = isocandela_plot(&p, &s, street, &spec).unwrap();
+        let f = 1000.0 / p.lamp_lumens().unwrap();
+        for (a, b) in cd.values.iter().zip(&klm.values) {
+            assert!((a * f - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} {b}");
+        }
+        for (a, b) in cd.levels.iter().zip(&klm.levels) {
+            assert!((a.0 * f - b.0).abs() <= 1e-9 * a.0, "{a:?} {b:?}");
+            assert_eq!(a.1, b.1);
+        }
+        assert!(klm.caption.iter().any(|c| c.contains("lamp flux")));
+        assert!(klm.caption[0].contains("cd/klm"), "{:?}", klm.caption);
+        assert!(!cd.caption.iter().any(|c| c.contains("normalised")));
+        assert_eq!(cd.trace, klm.trace);
+    }
+
+    /// Each file's curves have their halves named and their own beam and
+    /// field edges, drawn as dots; a curve hidden under another of its file
+    /// gets no dots, and the legend names only the plane it lies under.
+    #[test]
+    fn overlays_name_every_files_halves_and_mark_every_curve() {
+        let a = crate::synth::warn_spot(1000.0, 2.0, 1.0).unwrap();
+        let b = crate::synth::from_fn(
+            &crate::synth::Layout::uniform(2.5, crate::synth::HorizontalRange::Full, 15.0).unwrap(),
+            |c, g| {
+                // cos² γ in C0–C180, cos¹⁰ γ in C90–C270.
+                let n = 2.0 + 8.0 * c.to_radians().sin().powi(2);
+                500.0 * g.to_radians().cos().max(0.0).powf(n)
+            },
+        )
+        .unwrap();
+        let (sa, sb) = (Sampler::new(&a), Sampler::new(&b));
+        let files = [
+            Overlaid {
+                name: "a.ies",
+                photometry: &a,
+                sampler: &sa,
+            },
+            Overlaid {
+                name: "b.ies",
+                photometry: &b,
+                sampler: &sb,
+            },
+        ];
+        let d = polar_overlay(&files, &DiagramSpec::default());
+        assert_eq!(d.mark_style, crate::plot::MarkStyle::OnCurves);
+        assert_eq!(d.half_labels.len(), d.curves.len());
+        assert_eq!(d.half_labels[2], ("C0".to_owned(), "C180".to_owned()));
+        assert_eq!(d.half_labels[3], ("C90".to_owned(), "C270".to_owned()));
+        // Every curve's edges, each from its own points.
+        assert_eq!(d.angle_marks.len(), d.curves.len());
+        for (k, mk) in d.angle_marks.iter().enumerate() {
+            assert_eq!(mk.curve, k);
+            let want = edges(&d.curves[k].points, crate::metrics::BEAM_FRACTION);
+            assert_eq!(mk.beam_edges_deg, want, "curve {k}");
+        }
+        let (a0, a1) = d.angle_marks[0].beam_edges_deg.unwrap();
+        let beam_a = crate::metrics::beam_angles(&a).unwrap().average_beam_deg;
+        assert!(((a1 - a0) - beam_a).abs() < 0.5, "{a0} {a1} {beam_a}");
+        // b is wider in C0–C180 than in C90–C270.
+        let width = |k: usize| {
+            let (x, y) = d.angle_marks[k].beam_edges_deg.unwrap();
+            y - x
+        };
+        assert!(width(2) > width(3) + 5.0, "{} {}", width(2), width(3));
+        // The Cartesian overlay tells a file's four half-planes apart.
+        let c = cartesian_overlay(&files, &DiagramSpec::default());
+        let dashes: Vec<crate::plot::Dash> = c.curves[..4].iter().map(|c| c.style.dash).collect();
+        assert!(
+            (0..4).all(|i| (0..i).all(|j| dashes[i] != dashes[j])),
+            "{dashes:?}"
+        );
+        assert!(
+            c.subtitle
+                .as_deref()
+                .is_some_and(|s| s.ends_with("solid, dashed, dotted, dash-dot")),
+            "{:?}",
+            c.subtitle
+        );
+        // The angles go to the notes, per file, not to the caption.
+        assert!(d.caption().iter().all(|l| !l.contains("beam")));
+        assert!(
+            d.notes
+                .iter()
+                .any(|n| n.starts_with("a.ies: beam / field C0–C180"))
+        );
+        assert!(
+            d.notes
+                .iter()
+                .any(|n| n.starts_with("b.ies: beam / field C0–C180"))
+        );
+        // The drawing: each file's halves on one line in its colour, the
+        // dot legend, and a's second plane (the same as its first) hidden.
+        let svg = d.render_svg(&crate::plot::PlotOptions::default()).unwrap();
+        let lines: Vec<&str> = svg.lines().map(str::trim).collect();
+        assert_eq!(lines.iter().filter(|l| **l == "C0 · C90 →").count(), 2);
+        assert_eq!(lines.iter().filter(|l| **l == "← C180 · C270").count(), 2);
+        assert!(lines.contains(&"beam edge (50 %)") && lines.contains(&"field edge (10 %)"));
+        assert!(
+            lines.contains(&"a.ies · C90–C270 (hidden under C0–C180)"),
+            "{lines:?}"
+        );
+        // Dots: two beam and two field edges for each of the three drawn
+        // curves, filled ones in the curves' colours.
+        let dots = svg.matches("<circle").count();
+        assert!(dots >= 12, "{dots} circles");
     }
 
     #[test]

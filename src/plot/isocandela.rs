@@ -51,12 +51,13 @@ pub struct IsocandelaDiagram {
     pub along_range_mh: (f64, f64),
     /// First and last sample across the road, MH.
     pub across_range_mh: (f64, f64),
-    /// `nx × ny` intensities toward the ground points, cd, row-major:
-    /// across outer, along fastest.
+    /// `nx × ny` intensities toward the ground points, row-major: across
+    /// outer, along fastest; cd, or cd/klm from [`super::isocandela_plot`]
+    /// with `per_kilolumen` (the caption then says so).
     pub values: Vec<f64>,
-    /// Isocandela levels, cd, with their labels.
+    /// Isocandela levels, in the unit of `values`, with their labels.
     pub levels: Vec<(f64, String)>,
-    /// The half-maximum level (drawn heavier), cd.
+    /// The half-maximum level (drawn heavier), in the unit of `values`.
     pub half_max_candela: Option<f64>,
     /// Points of the half-maximum trace, MH `(along, across)`.
     pub trace: Vec<(f64, f64)>,
@@ -79,6 +80,20 @@ pub fn isocandela_diagram(
     street_side_c_deg: f64,
     title: &str,
 ) -> Result<IsocandelaDiagram> {
+    isocandela_in(sampler, street_side_c_deg, title, 1.0, "cd")
+}
+
+/// [`isocandela_diagram`] with the values in another unit: candela times
+/// `scale`, called `unit` in the caption (cd/klm for
+/// [`super::isocandela_plot`]). The classification is read in candela and
+/// does not depend on the unit.
+pub(crate) fn isocandela_in(
+    sampler: &Sampler,
+    street_side_c_deg: f64,
+    title: &str,
+    scale: f64,
+    unit: &str,
+) -> Result<IsocandelaDiagram> {
     let class = roadway_class_of(sampler, street_side_c_deg)?;
     let (along, across) = ((-6.5, 6.5), (-3.0, 5.0));
     let n = |r: (f64, f64)| ((r.1 - r.0) / GRID_STEP_MH).round() as usize + 1;
@@ -92,7 +107,7 @@ pub fn isocandela_diagram(
         for i in 0..nx {
             let x = along.0 + (along.1 - along.0) * i as f64 / (nx - 1) as f64;
             let d = glam::DVec3::new(x * ax + y * cx, x * ay + y * cy, -1.0);
-            values.push(sampler.intensity(d));
+            values.push(sampler.intensity(d) * scale);
         }
     }
     let pt = |g: crate::rating::roadway::GroundPoint| (g.along_mh, g.across_mh);
@@ -100,9 +115,9 @@ pub fn isocandela_diagram(
         Some(c) => (
             LEVEL_FRACTIONS
                 .iter()
-                .map(|f| (f * c.max_candela, format!("{:.0} %", 100.0 * f)))
+                .map(|f| (f * c.max_candela * scale, format!("{:.0} %", 100.0 * f)))
                 .collect(),
-            caption_of(c),
+            caption_of(c, scale, unit),
         ),
         None => (Vec::new(), vec!["no light below the horizon".to_owned()]),
     };
@@ -114,7 +129,7 @@ pub fn isocandela_diagram(
         across_range_mh: across,
         values,
         levels,
-        half_max_candela: class.as_ref().map(|c| c.half_max_candela),
+        half_max_candela: class.as_ref().map(|c| c.half_max_candela * scale),
         trace: class
             .as_ref()
             .map(|c| c.trace.iter().copied().map(pt).collect())
@@ -125,12 +140,12 @@ pub fn isocandela_diagram(
     })
 }
 
-fn caption_of(c: &RoadwayClass) -> Vec<String> {
+fn caption_of(c: &RoadwayClass, scale: f64, unit: &str) -> Vec<String> {
     vec![
         format!(
-            "IES {} · max {:.0} cd lands {:.2} MH along, {:.2} MH across",
+            "IES {} · max {} {unit} lands {:.2} MH along, {:.2} MH across",
             c.label(),
-            c.max_candela,
+            super::ticks::format_thousands(c.max_candela * scale),
             c.max_point.along_mh.abs(),
             c.max_point.across_mh
         ),
@@ -297,9 +312,14 @@ impl Draw for IsocandelaDiagram {
             }
         }
 
-        // Isocandela lines, the half maximum heavier, each labelled.
+        // Isocandela lines, the half maximum heavier, each labelled where
+        // the label is farthest from the marks and the labels placed before.
         let range = (self.along_range_mh, self.across_range_mh);
-        for (k, (level, text)) in self.levels.iter().enumerate() {
+        let mut taken: Vec<(f64, f64)> = [Some((0.0, 0.0)), self.max_point, self.reach_point]
+            .into_iter()
+            .flatten()
+            .collect();
+        for (level, text) in &self.levels {
             let half = self
                 .half_max_candela
                 .is_some_and(|h| (h - level).abs() <= 1e-9 * h.abs());
@@ -318,12 +338,8 @@ impl Draw for IsocandelaDiagram {
                 ))
                 .map_err(drawing_error)?;
             }
-            if let Some(line) = lines
-                .iter()
-                .filter(|l| !l.is_empty())
-                .max_by_key(|l| l.len())
-            {
-                let at = line[(line.len() * (1 + 2 * k) / 11).min(line.len() - 1)];
+            if let Some(at) = label_place(&lines, &taken, range) {
+                taken.push(at);
                 frame::boxed_label(
                     root,
                     text,
@@ -374,4 +390,68 @@ impl Draw for IsocandelaDiagram {
     }
 }
 
+/// Where to label an isocandela line: of the points of its longest piece
+/// (a dozen along it, away from the frame's edges), the one farthest from
+/// the `taken` points (the luminaire, the marked points, earlier labels), MH.
+fn label_place(
+    lines: &[Vec<(f64, f64)>],
+    taken: &[(f64, f64)],
+    ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
+) -> Option<(f64, f64)> {
+    let line = lines
+        .iter()
+        .filter(|l| !l.is_empty())
+        .max_by_key(|l| l.len())?;
+    let margin = 0.3;
+    let inside = |&(x, y): &(f64, f64)| {
+        x > x0 + margin && x < x1 - margin && y > y0 + margin && y < y1 - margin
+    };
+    let clearance = |p: (f64, f64)| {
+        taken
+            .iter()
+            .map(|q| (p.0 - q.0).hypot(p.1 - q.1))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let candidates: Vec<(f64, f64)> = (0..12)
+        .map(|i| line[(line.len() * (2 * i + 1) / 24).min(line.len() - 1)])
+        .filter(inside)
+        .collect();
+    let pool = if candidates.is_empty() {
+        vec![line[line.len() / 2]]
+    } else {
+        candidates
+    };
+    pool.into_iter()
+        .max_by(|a, b| clearance(*a).total_cmp(&clearance(*b)))
+}
+
 output_methods!(IsocandelaDiagram);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A label goes where it is clear of the marks and the labels before it.
+    #[test]
+    fn labels_keep_clear_of_marks_and_each_other() {
+        let circle: Vec<(f64, f64)> = (0..=240)
+            .map(|i| {
+                let a = f64::from(i) * std::f64::consts::TAU / 240.0;
+                (2.0 * a.cos(), 1.0 + 1.5 * a.sin())
+            })
+            .collect();
+        let frame = ((-6.5, 6.5), (-3.0, 5.0));
+        let lines = vec![circle];
+        // The maximum on the right of the ring: the label goes to its left.
+        let at = label_place(&lines, &[(2.0, 1.0)], frame).unwrap();
+        assert!(at.0 < -1.5, "{at:?}");
+        // With that taken too, the next label keeps clear of both.
+        let next = label_place(&lines, &[(2.0, 1.0), at], frame).unwrap();
+        let gap = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1);
+        assert!(
+            gap(next, at) > 1.5 && gap(next, (2.0, 1.0)) > 1.5,
+            "{next:?}"
+        );
+        assert!(label_place(&[], &[], frame).is_none());
+    }
+}

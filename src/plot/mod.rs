@@ -50,12 +50,14 @@ use plotters_svg::SVGBackend;
 
 pub use cartesian::{CartesianPlot, Curve, CurveStyle, Dash};
 pub use diagrams::{
-    DiagramSpec, Overlaid, cartesian_overlay, cartesian_plot, isolux_map, polar_diagram,
-    polar_overlay,
+    DiagramSpec, Overlaid, cartesian_overlay, cartesian_plot, isocandela_plot, isolux_map,
+    polar_diagram, polar_overlay,
 };
 pub use isocandela::{IsocandelaDiagram, isocandela_diagram};
 pub use isolux::{ColourScale, IsoluxMap, LOG_FROM_RATIO, LOG_MAX_RATIO};
-pub use polar::{AngleMarks, HIDDEN_TOLERANCE, PolarCurve, PolarDiagram, PolarLayout, project};
+pub use polar::{
+    AngleMarks, HIDDEN_TOLERANCE, MarkStyle, PolarCurve, PolarDiagram, PolarLayout, project,
+};
 pub use style::{FONT_FAMILY, Theme};
 
 use crate::error::{Error, Result};

@@ -63,6 +63,24 @@ pub struct PolarDiagram {
     pub zoom_half_deg: Option<f64>,
     /// Lines of notes below the caption (e.g. how values were normalised).
     pub notes: Vec<String>,
+    /// How [`PolarDiagram::angle_marks`] are drawn. By default
+    /// [`MarkStyle::Spokes`].
+    pub mark_style: MarkStyle,
+}
+
+/// How the beam and field edges of the curves are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MarkStyle {
+    /// Spokes from the centre to the outer ring in the curve's colour,
+    /// dashed at the beam edges and dotted at the field edges, and each
+    /// curve's angles in the caption: for a few curves of one file.
+    #[default]
+    Spokes,
+    /// Dots on the curves where they fall to 50 % (filled) and 10 % (open)
+    /// of their maximum, and no angles in the caption (the notes carry
+    /// them): for overlays, where a spoke per edge and curve would hide the
+    /// curves.
+    OnCurves,
 }
 
 /// The beam and field edges of one curve of a polar diagram.
@@ -165,7 +183,9 @@ impl PolarDiagram {
             (None, None) => None,
         };
         let mut lines = Vec::new();
-        if self.angle_marks.is_empty() {
+        if self.mark_style == MarkStyle::OnCurves {
+            // The notes give the angles, per file.
+        } else if self.angle_marks.is_empty() {
             lines.extend(pair(
                 angle(self.beam_angle_deg),
                 angle(self.field_angle_deg),
@@ -208,6 +228,28 @@ impl PolarDiagram {
         hidden_under(&self.curves, r * HIDDEN_TOLERANCE)
     }
 
+    /// The marks to draw as dots: each with its curve and the curve's value
+    /// at an angle (linear between its points), skipping hidden curves.
+    #[allow(clippy::type_complexity)]
+    fn marks_on_curves<'a>(
+        &'a self,
+        hidden: &'a [Option<usize>],
+    ) -> impl Iterator<
+        Item = (
+            &'a AngleMarks,
+            &'a PolarCurve,
+            impl Fn(f64) -> Option<f64> + 'a,
+        ),
+    > + 'a {
+        self.angle_marks.iter().filter_map(move |mk| {
+            let c = self.curves.get(mk.curve)?;
+            if hidden.get(mk.curve).is_some_and(Option::is_some) {
+                return None;
+            }
+            Some((mk, c, move |a: f64| value_at(&c.points, a)))
+        })
+    }
+
     /// The text of ring `value` (rings `step` apart, outer ring `outer`):
     /// thousands separated, in thousands (`k` before the unit) from 100 000.
     #[must_use]
@@ -224,6 +266,32 @@ impl PolarDiagram {
             )
         }
     }
+}
+
+/// The value of the curve through `points` (in any order) at `angle`,
+/// linear between the two points around it; `None` outside them.
+fn value_at(points: &[(f64, f64)], angle: f64) -> Option<f64> {
+    if !angle.is_finite() {
+        return None;
+    }
+    let mut below: Option<(f64, f64)> = None;
+    let mut above: Option<(f64, f64)> = None;
+    for &(a, v) in points
+        .iter()
+        .filter(|(a, v)| a.is_finite() && v.is_finite())
+    {
+        if a <= angle && below.is_none_or(|b| a > b.0) {
+            below = Some((a, v));
+        }
+        if a >= angle && above.is_none_or(|b| a < b.0) {
+            above = Some((a, v));
+        }
+    }
+    let ((a0, v0), (a1, v1)) = (below?, above?);
+    if a1 - a0 <= 0.0 {
+        return Some(v0);
+    }
+    Some(v0 + (v1 - v0) * (angle - a0) / (a1 - a0))
 }
 
 /// For each curve, the first earlier curve with the same angles whose values
@@ -253,7 +321,14 @@ pub(crate) fn entries_with_hidden(
     let mut entries = frame::curve_entries(palette, curves);
     for (e, h) in entries.iter_mut().zip(hidden) {
         if let Some(j) = h {
-            e.label = format!("{} (hidden under {})", e.label, curves[*j].label);
+            // In an overlay (`file · plane`) a curve hidden under another
+            // of its own file names only the plane.
+            let under = &curves[*j].label;
+            let under = match (e.label.split_once(" · "), under.split_once(" · ")) {
+                (Some((a, _)), Some((b, plane))) if a == b => plane,
+                _ => under.as_str(),
+            };
+            e.label = format!("{} (hidden under {under})", e.label);
         }
     }
     entries
@@ -298,12 +373,22 @@ impl Draw for PolarDiagram {
             || [self.beam_angle_deg, self.field_angle_deg]
                 .iter()
                 .any(|a| a.is_some_and(|a| a.is_finite() && a > 0.0));
-        if has_marks {
+        if has_marks && self.mark_style == MarkStyle::OnCurves {
+            for (name, filled) in [("beam edge (50 %)", true), ("field edge (10 %)", false)] {
+                entries.push(Entry {
+                    label: name.to_owned(),
+                    color: palette.text,
+                    stroke: Stroke::Solid,
+                    dot: Some(filled),
+                });
+            }
+        } else if has_marks {
             for (name, stroke) in [("beam", Stroke::Dashed), ("field", Stroke::Dotted)] {
                 entries.push(Entry {
                     label: name.to_owned(),
                     color: palette.accent,
                     stroke,
+                    dot: None,
                 });
             }
         }
@@ -338,11 +423,16 @@ impl Draw for PolarDiagram {
                 self.beam_angle_deg,
                 self.field_angle_deg,
             )?;
-        } else {
+        } else if self.mark_style == MarkStyle::Spokes {
             for mk in &self.angle_marks {
                 let Some(c) = self.curves.get(mk.curve) else {
                     continue;
                 };
+                // A hidden curve's marks are those of the curve over it,
+                // which are drawn in its colour.
+                if hidden.get(mk.curve).is_some_and(Option::is_some) {
+                    continue;
+                }
                 let colour = palette.curve(c.colour_index(mk.curve));
                 for (edges, dash) in [
                     (mk.beam_edges_deg, Stroke::Dashed),
@@ -369,6 +459,18 @@ impl Draw for PolarDiagram {
             let pixels: Vec<(i32, i32)> = pts.iter().map(|&p| disc.pixel(p)).collect();
             let colour = palette.curve(c.colour_index(k));
             frame::polyline(root, &m, pixels, colour, width, c.style.dash)?;
+        }
+        if self.mark_style == MarkStyle::OnCurves {
+            for (mk, c, value_at) in self.marks_on_curves(&hidden) {
+                let colour = palette.curve(c.colour_index(mk.curve));
+                for (edges, filled) in [(mk.beam_edges_deg, true), (mk.field_edges_deg, false)] {
+                    for e in edges.into_iter().flat_map(|(a, b)| [a, b]) {
+                        let Some(v) = value_at(e) else { continue };
+                        let at = disc.at(e, v.max(0.0) / layout.radius_max);
+                        frame::dot(root, &m, &palette, at, colour, filled)?;
+                    }
+                }
+            }
         }
         let max = self
             .max_marker
@@ -398,7 +500,8 @@ impl Draw for PolarDiagram {
 /// (right-hand ones only when the zoomed panel takes the upper left).
 fn ring_label_ray(layout: &PolarLayout, zoom: bool) -> f64 {
     let candidates: Vec<f64> = if zoom {
-        vec![157.5, 142.5, 127.5, 112.5]
+        // Right of the top only: the panel holds the upper left.
+        vec![172.5, 157.5, 142.5, 127.5, 112.5]
     } else {
         [172.5, 157.5, 142.5, 127.5, 112.5]
             .into_iter()
@@ -439,12 +542,29 @@ fn draw_half_labels<DB: DrawingBackend>(
 ) -> Result<()> {
     let (_, h) = frame::text_size(root, "C0", &style::text(m.tick(), &palette.text));
     let line = h + m.px(4.0);
-    let n = d.half_labels.len().min(d.curves.len()) as i32;
-    let left = (disc.cx - disc.radius).round() as i32;
-    let right = (disc.cx + disc.radius).round() as i32;
+    // One line per colour: the curves of one file in an overlay share a
+    // colour, and their halves one line, in the order of their dashes.
+    let mut groups: Vec<(usize, String, String)> = Vec::new();
+    for (k, (pos, neg)) in d.half_labels.iter().enumerate().take(d.curves.len()) {
+        let colour = d.curves[k].colour_index(k);
+        match groups.last_mut() {
+            Some((c, p, n)) if *c == colour => {
+                p.push_str(" · ");
+                p.push_str(pos);
+                n.push_str(" · ");
+                n.push_str(neg);
+            }
+            _ => groups.push((colour, pos.clone(), neg.clone())),
+        }
+    }
+    let n = groups.len() as i32;
+    // Out at the canvas's corners, clear of the angle labels near the disc
+    // (overlays' lines are long), or at the disc's sides when it is narrow.
+    let left = ((disc.cx - disc.radius).round() as i32).min(m.margin() * 2);
+    let right = ((disc.cx + disc.radius).round() as i32).max(m.width - m.margin() * 2);
     let bottom = (disc.cy + disc.radius).round() as i32;
-    for (k, (pos, neg)) in d.half_labels.iter().enumerate().take(n as usize) {
-        let colour = palette.curve(d.curves[k].colour_index(k));
+    for (k, (colour, pos, neg)) in groups.iter().enumerate() {
+        let colour = palette.curve(*colour);
         let text = style::text(m.tick(), &colour);
         let y = bottom - (n - k as i32 - 1) * line;
         frame::label(
@@ -467,7 +587,8 @@ fn draw_half_labels<DB: DrawingBackend>(
 
 /// An enlarged panel of the beam over the upper left quarter of the disc:
 /// intensity against the signed angle within ±`half` degrees, on the disc's
-/// value scale, with the beam and field edges.
+/// value scale (its rings as the value axis, labelled as the disc's are,
+/// the unit on the top one), with the beam and field edges.
 fn draw_zoom<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     m: &Metrics,
@@ -478,13 +599,41 @@ fn draw_zoom<DB: DrawingBackend>(
     half: f64,
 ) -> Result<()> {
     let r = disc.radius;
-    let (x0, x1) = (disc.cx - r * 1.02, disc.cx - r * 0.08);
+    // Out to the canvas margin on the left, so that the panel covers the
+    // 120° and 150° labels whole rather than leaving a digit showing.
+    let angle_tick = style::text(m.tick(), &palette.muted);
+    let (aw, ah) = frame::text_size(root, "150°", &angle_tick);
+    let label_reach = f64::from(aw) + f64::from(ah) * 0.9 + f64::from(m.px(6.0));
+    let x0 = (disc.cx - r - label_reach).max(f64::from(m.margin()));
+    let x1 = disc.cx - r * 0.08;
     let (y0, y1) = (disc.cy - r * 1.02, disc.cy - r * 0.2);
     let tick = style::text(m.tick() * 0.85, &palette.muted);
     let (_, th) = frame::text_size(root, "0°", &tick);
     let th = f64::from(th);
+    // The value axis: the disc's rings, every one or every other.
+    let rings = ring_count(layout);
+    let every = if rings > 6 { 2 } else { 1 };
+    let values: Vec<(f64, String)> = (0..=rings)
+        .filter(|k| k % every == 0 || *k == rings)
+        .map(|k| {
+            let value = f64::from(k) * layout.ring_step;
+            let (text, unit) =
+                PolarDiagram::ring_label(value, layout.ring_step, layout.radius_max, &d.value_unit);
+            let text = if k == rings && !unit.is_empty() {
+                format!("{text} {unit}")
+            } else {
+                text
+            };
+            (value, text)
+        })
+        .collect();
+    let label_w = values
+        .iter()
+        .map(|(_, t)| frame::text_size(root, t, &tick).0)
+        .max()
+        .map_or(0.0, f64::from);
     // The plot inside the panel, with room for the labels.
-    let (px0, px1) = (x0 + th * 0.8, x1 - th * 0.8);
+    let (px0, px1) = (x0 + label_w + th * 0.8, x1 - th * 1.2);
     let (py0, py1) = (y0 + th * 1.8, y1 - th * 1.8);
     if px1 - px0 < 10.0 || py1 - py0 < 10.0 {
         return Ok(());
@@ -506,6 +655,23 @@ fn draw_zoom<DB: DrawingBackend>(
             (py1 - (v / layout.radius_max).clamp(0.0, 1.0) * (py1 - py0)).round() as i32,
         )
     };
+    for (value, text) in &values {
+        let (x, y) = to_px(-half, *value);
+        if *value > 0.0 {
+            root.draw(&PathElement::new(
+                vec![(x, y), to_px(half, *value)],
+                palette.grid_minor.stroke_width(m.stroke(1.0)),
+            ))
+            .map_err(drawing_error)?;
+        }
+        frame::label(
+            root,
+            text,
+            (x - m.px(4.0), y),
+            &tick,
+            (HPos::Right, VPos::Center),
+        )?;
+    }
     // Axis and ticks at −half, 0, +half.
     root.draw(&PathElement::new(
         vec![to_px(-half, 0.0), to_px(half, 0.0)],
@@ -540,7 +706,11 @@ fn draw_zoom<DB: DrawingBackend>(
         &tick,
         (HPos::Center, VPos::Top),
     )?;
-    for mk in &d.angle_marks {
+    for mk in d
+        .angle_marks
+        .iter()
+        .filter(|_| d.mark_style == MarkStyle::Spokes)
+    {
         let Some(c) = d.curves.get(mk.curve) else {
             continue;
         };
@@ -574,6 +744,19 @@ fn draw_zoom<DB: DrawingBackend>(
             m.stroke(2.0),
             c.style.dash,
         )?;
+    }
+    if d.mark_style == MarkStyle::OnCurves {
+        let hidden = d.hidden_curves();
+        for (mk, c, value_at) in d.marks_on_curves(&hidden) {
+            let colour = palette.curve(c.colour_index(mk.curve));
+            for (edges, filled) in [(mk.beam_edges_deg, true), (mk.field_edges_deg, false)] {
+                for e in edges.into_iter().flat_map(|(a, b)| [a, b]) {
+                    if let Some(v) = value_at(e).filter(|_| e.abs() <= half) {
+                        frame::dot(root, m, palette, to_px(e, v), colour, filled)?;
+                    }
+                }
+            }
+        }
     }
     Ok(())
 }
@@ -871,6 +1054,67 @@ mod tests {
             PolarDiagram::ring_label(250.0, 250.0, 1250.0, "cd"),
             ("250".to_owned(), "cd".to_owned())
         );
+    }
+
+    #[test]
+    fn the_enlarged_panel_has_the_rings_as_its_value_axis() {
+        let spot = |zoom| PolarDiagram {
+            value_unit: "cd".into(),
+            curves: vec![PolarCurve {
+                label: "C0–C180".into(),
+                points: cos_n(400, 2_400_000.0),
+                ..PolarCurve::default()
+            }],
+            zoom_half_deg: zoom,
+            ..PolarDiagram::default()
+        };
+        let count = |d: &PolarDiagram, text: &str| {
+            let svg = d.render_svg(&PlotOptions::default()).unwrap();
+            svg.lines().filter(|l| l.trim() == text).count()
+        };
+        let (plain, zoomed) = (spot(None), spot(Some(10.0)));
+        assert_eq!(plain.layout().ring_step, 500_000.0);
+        // The disc labels its rings once; the panel again, in kcd with the
+        // unit on the top one, and its zero.
+        for (text, disc) in [("2500 kcd", 1), ("2000", 1), ("500", 1), ("0", 0)] {
+            assert_eq!(count(&plain, text), disc, "{text}");
+            assert_eq!(count(&zoomed, text), disc + 1, "{text}");
+        }
+    }
+
+    /// The spokes of a hidden curve are not drawn over those of the curve
+    /// that hides it (they are the same edges, in another colour).
+    #[test]
+    fn a_hidden_curve_draws_no_spokes() {
+        let curve = |label: &str| PolarCurve {
+            label: label.into(),
+            points: cos_n(2, 1000.0),
+            ..PolarCurve::default()
+        };
+        let marks = |k| AngleMarks {
+            curve: k,
+            beam_edges_deg: Some((-45.0, 45.0)),
+            field_edges_deg: Some((-70.0, 70.0)),
+        };
+        let d = PolarDiagram {
+            value_unit: "cd".into(),
+            curves: vec![curve("C0–C180"), curve("C90–C270")],
+            angle_marks: vec![marks(0), marks(1)],
+            ..PolarDiagram::default()
+        };
+        let svg = d.render_svg(&PlotOptions::default()).unwrap();
+        let palette = super::super::Theme::Light.palette();
+        let hex =
+            |c: plotters::style::RGBColor| format!("stroke=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+        let strokes = |c| svg.lines().filter(|l| l.contains(&hex(c))).count();
+        // The first curve: itself, its four spokes and its legend sample;
+        // the hidden one: only its legend sample.
+        assert!(
+            strokes(palette.curve(0)) >= 6,
+            "{}",
+            strokes(palette.curve(0))
+        );
+        assert_eq!(strokes(palette.curve(1)), 1);
     }
 
     #[test]

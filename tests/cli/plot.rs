@@ -172,3 +172,95 @@ fn plot_cartesian_covers_the_stored_angles_only() {
             .contains("vertical angle γ from the nadir (degrees)")
     );
 }
+
+/// Every kind of diagram says when its values are normalised: cd/klm of an
+/// absolute file is per 1000 lm of luminaire flux, of a relative one per
+/// 1000 lamp lumens, and overlays say it per file. Diagrams in cd and lux
+/// (isolux maps, compare's overlay, the report's pictures) have nothing to
+/// say, and say nothing.
+#[test]
+fn every_diagram_says_when_values_are_normalised() {
+    let dir = tmp();
+    let d = dir.path();
+    let abs = write_absolute(d);
+    let abs = abs.to_str().unwrap();
+    let rel = copy_fixture("downlight.ies", d);
+    let rel = rel.to_str().unwrap();
+    const ABSOLUTE: &str =
+        "cd/klm normalised from absolute photometry: per 1000 lm of luminaire flux";
+    const RELATIVE: &str = "cd/klm: normalised to 1000 lm of lamp flux (2200 lm)";
+    let svg = |args: &[&str]| ok(d, &[args, &["-o", "-"]].concat()).stdout;
+    for kind in ["polar", "cartesian", "isocandela"] {
+        let normalised = svg(&["plot", abs, "--kind", kind, "--units", "cdklm"]);
+        assert!(normalised.contains(ABSOLUTE), "{kind}:\n{normalised}");
+        let normalised = svg(&["plot", rel, "--kind", kind, "--units", "cdklm"]);
+        assert!(normalised.contains(RELATIVE), "{kind}:\n{normalised}");
+        let candela = svg(&["plot", abs, "--kind", kind]);
+        assert!(!candela.contains("normalised"), "{kind} in cd");
+    }
+    // The isocandela caption gives the maximum in the unit drawn: the
+    // absolute file's 100 cd over its own flux.
+    let flux = num(&info(d, abs), "total_lumens");
+    let text = svg(&["plot", abs, "--kind", "isocandela", "--units", "cdklm"]);
+    let want = format!("max {:.1} cd/klm lands", 100.0 * 1000.0 / flux);
+    assert!(text.contains(&want), "{want}:\n{text}");
+    // Overlays: one line per file, named.
+    for kind in ["polar", "cartesian"] {
+        let text = svg(&["plot", abs, rel, "--kind", kind, "--units", "cdklm"]);
+        assert!(
+            text.contains(&format!("absolute.ies: {ABSOLUTE}"))
+                && text.contains(&format!("downlight.ies: {RELATIVE}")),
+            "{kind} overlay:\n{text}"
+        );
+    }
+    // compare draws in cd; isolux maps are in lux; the report in cd.
+    let text = svg(&["compare", abs, rel]);
+    assert!(text.contains(" cd") && !text.contains("normalised"));
+    let grid = ["grid", abs, "--height", "3", "--x=-2:2:9", "--y=-2:2:9"];
+    ok(d, &[&grid[..], &["--plot", "iso.svg"]].concat());
+    let text = assert_svg(&d.join("iso.svg"));
+    assert!(text.contains("Eavg") && text.contains(" lx") && !text.contains("normalised"));
+    ok(d, &["report", abs, "-o", "sheet.html"]);
+    let html = std::fs::read_to_string(d.join("sheet.html")).unwrap();
+    assert!(html.contains("<svg") && !html.contains("normalised"));
+}
+
+/// A narrow, bright spot (about 2.6 million cd): the polar rings are in
+/// kcd, the enlarged panel has them as its value axis, and the Cartesian
+/// intensity axis groups thousands; no tick reads `2500000`.
+#[test]
+fn a_bright_spot_reads_in_kcd_and_grouped_thousands() {
+    let dir = tmp();
+    let d = dir.path();
+    synth(
+        d,
+        &[
+            "warn",
+            "--lumens",
+            "40000",
+            "--exponent",
+            "400",
+            "--step",
+            "0.25",
+            "-o",
+            "bright.ies",
+        ],
+    );
+    let peak = sample(d, &["bright.ies", "--c", "0", "--gamma", "0"]);
+    assert!((2.0e6..3.0e6).contains(&peak), "{peak}");
+    let texts = |kind: &str| -> Vec<String> {
+        let svg = ok(d, &["plot", "bright.ies", "--kind", kind, "-o", "-"]).stdout;
+        svg.lines().map(|l| l.trim().to_owned()).collect()
+    };
+    let long_number = |t: &String| t.len() >= 5 && t.chars().all(|c| c.is_ascii_digit());
+    let polar = texts("polar");
+    assert!(polar.iter().any(|t| t.ends_with(" kcd")), "{polar:?}");
+    assert!(polar.iter().any(|t| t.starts_with("beam enlarged")));
+    // The panel repeats the disc's ring labels.
+    let outer = polar.iter().find(|t| t.ends_with(" kcd")).unwrap();
+    assert_eq!(polar.iter().filter(|t| *t == outer).count(), 2, "{outer}");
+    assert!(!polar.iter().any(long_number), "{polar:?}");
+    let cartesian = texts("cartesian");
+    assert!(cartesian.iter().any(|t| t == "1,000,000"), "{cartesian:?}");
+    assert!(!cartesian.iter().any(long_number), "{cartesian:?}");
+}

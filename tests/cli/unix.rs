@@ -43,6 +43,13 @@ fn stdin_errors_name_stdin_and_the_line() {
         r.first_err_line().starts_with("error: <stdin>: line 17"),
         "{r:?}"
     );
+    // Nothing on stdin (`cat missing.ies | gonio info -`): said so.
+    let r = run_stdin(d, &["info", "-"], b"");
+    assert!(
+        r.first_err_line()
+            .starts_with("error: <stdin>: stdin is empty"),
+        "{r:?}"
+    );
     let r = run_stdin(d, &["info", "-"], b"hello\nworld\n");
     assert_eq!(r.code, Some(1), "{r:?}");
     assert!(
@@ -149,6 +156,8 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
     std::fs::write(d.join("plain.txt"), b"x").unwrap();
     let file = fixtures().join("downlight.ies");
     let file = file.to_str().unwrap();
+    let scene = fixtures().join("office.toml").display().to_string();
+    let road = fixtures().join("road.toml").display().to_string();
     // -o given a folder: the same message from every command.
     for args in [
         &["convert", file, "-o", "folder"][..],
@@ -165,6 +174,11 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
             "folder",
         ],
         &["shape", file, "--cone-deg", "30", "-o", "folder"],
+        &["plot", file, "-o", "folder"],
+        &["compare", file, file, "-o", "folder"],
+        &["report", file, "-o", "folder"],
+        &["scene", &scene, "-o", "folder"],
+        &["road", &road, "-o", "folder"],
     ] {
         let line = fails(d, args);
         assert!(
@@ -179,6 +193,7 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
     for args in [
         &["convert", "--to", "ldt", "--out-dir", "plain.txt", file][..],
         &["report", "--out-dir", "plain.txt", file],
+        &["scene", &scene, "--out-dir", "plain.txt"],
     ] {
         let line = fails(d, args);
         assert!(
@@ -186,6 +201,9 @@ fn dash_o_names_a_file_and_out_dir_a_folder() {
             "{args:?}: {line}"
         );
     }
+    // --out-dir given stdout.
+    let line = fails(d, &["scene", &scene, "--out-dir", "-"]);
+    assert!(line.contains("--out-dir names a folder"), "{line}");
     // --out-dir needs --to.
     let line = fails(d, &["convert", "--out-dir", "folder", file]);
     assert!(line.contains("needs --to"), "{line}");
@@ -230,4 +248,79 @@ fn verbose_adds_notes_and_quiet_silences_warnings() {
     // -q and -v together make no sense.
     let r = run(d, &["-q", "-v", "batch", "in"]);
     assert_eq!(r.code, Some(2), "{r:?}");
+}
+
+/// `plot -` and `compare … -` read stdin: the same picture and table as the
+/// file gives, the file called `<stdin>`; a second `-` is refused before
+/// anything is read.
+#[test]
+fn plot_and_compare_read_stdin() {
+    let dir = tmp();
+    let d = dir.path();
+    let a = fixtures().join("downlight.ies");
+    let a = a.to_str().unwrap();
+    let b = fixtures().join("wallwasher.ldt");
+    let b = b.to_str().unwrap();
+    // plot -: a PNG of the requested size, an SVG with the file's title.
+    let r = run_stdin(
+        d,
+        &["plot", "-", "-o", "p.png", "--size", "400,300"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok(), "{r:?}");
+    assert_eq!(
+        png_size(&std::fs::read(d.join("p.png")).unwrap()),
+        (400, 300)
+    );
+    let r = run_stdin(
+        d,
+        &["plot", "-", "-o", "p.svg"],
+        &fixture_bytes("downlight.ies"),
+    );
+    assert!(r.ok(), "{r:?}");
+    let svg = assert_svg(&d.join("p.svg"));
+    assert!(svg.contains("Recessed round LED downlight"), "title");
+    // Overlay with stdin as one of the files, and stdin to stdout.
+    let r = run_stdin(
+        d,
+        &["plot", a, "-", "-o", "-"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok() && r.stdout.starts_with("<svg"), "{r:?}");
+    assert!(r.stdout.contains("&lt;stdin&gt;") || r.stdout.contains("<stdin>"));
+    // compare: the values of the file, under the name <stdin>.
+    let from_files = json(&ok(d, &["compare", a, b, "--format", "json"]));
+    let r = run_stdin(
+        d,
+        &["compare", a, "-", "--format", "json"],
+        &fixture_bytes("wallwasher.ldt"),
+    );
+    assert!(r.ok(), "{r:?}");
+    let from_stdin = json(&r);
+    assert_eq!(
+        from_stdin["files"],
+        serde_json::json!(["downlight.ies", "<stdin>"])
+    );
+    assert_eq!(from_stdin["rows"], from_files["rows"]);
+    // stdin first: the reference.
+    let r = run_stdin(d, &["compare", "-", b], &fixture_bytes("downlight.ies"));
+    assert!(r.ok(), "{r:?}");
+    assert!(
+        r.stdout.lines().next().unwrap().contains("<stdin>"),
+        "{r:?}"
+    );
+    // At most one `-`.
+    for args in [
+        &["compare", "-", "-"][..],
+        &["plot", "-", "-", "-o", "x.svg"],
+    ] {
+        let r = run_stdin(d, args, &fixture_bytes("downlight.ies"));
+        assert_eq!(r.code, Some(1), "{args:?}: {r:?}");
+        assert!(
+            r.first_err_line()
+                .starts_with("error: `-` (stdin) can be given once"),
+            "{args:?}: {r:?}"
+        );
+    }
+    assert!(!d.join("x.svg").exists());
 }
