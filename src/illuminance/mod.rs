@@ -53,7 +53,6 @@
 //! [`GridReport::evaluate`] allocate their result vectors once.
 //! [`illuminance_on_plane_into_f32`] is the `f32` path for renderers.
 
-
 use glam::DVec3;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;

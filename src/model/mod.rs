@@ -555,9 +555,10 @@ impl Photometry {
                 let kw = |k: &str| h.keyword(k).and_then(own);
                 Metadata {
                     manufacturer: kw("MANUFAC"),
-                    luminaire: kw("LUMINAIRE"),
-                    catalogue_number: kw("LUMCAT"),
-                    lamp: kw("LAMP"),
+                    luminaire: kw("LUMINAIRE").or_else(|| free_text_name(h)),
+                    catalogue_number: kw("LUMCAT")
+                        .or_else(|| free_text(h, &["CATALOG NUMBER", "CATALOG", "LUMCAT"])),
+                    lamp: kw("LAMP").or_else(|| free_text(h, &["LAMPS", "LAMP"])),
                     lamp_catalogue: kw("LAMPCAT"),
                     test_report: kw("TEST"),
                     test_lab: kw("TESTLAB"),
@@ -627,6 +628,47 @@ impl Photometry {
         self.values = p.values;
         Ok(())
     }
+}
+
+/// What an LM-63-1986 file (no keywords) says in its free text under one of
+/// `labels` ("LUMINAIRE: Stella 180", any case): the text after the colon up
+/// to a tab or a run of three blanks (where a second label on the line
+/// begins). `None` for later editions, whose keywords say it.
+fn free_text(h: &IesHeader, labels: &[&str]) -> Option<String> {
+    if h.version != IesVersion::Lm63_1986 {
+        return None;
+    }
+    h.labels.iter().find_map(|line| {
+        let (label, value) = line.split_once(':')?;
+        let label = label.trim();
+        if !labels.iter().any(|l| label.eq_ignore_ascii_case(l)) {
+            return None;
+        }
+        let value = value.trim_start();
+        let end = value
+            .find('\t')
+            .into_iter()
+            .chain(value.find("   "))
+            .min()
+            .unwrap_or(value.len());
+        let value = value[..end].trim();
+        (!value.is_empty()).then(|| value.to_string())
+    })
+}
+
+/// The luminaire an LM-63-1986 file names in its free text: a
+/// "LUMINAIRE:" line ([`free_text`]), else the first line with a letter in
+/// it, its runs of blanks collapsed. `None` for later editions.
+fn free_text_name(h: &IesHeader) -> Option<String> {
+    if h.version != IesVersion::Lm63_1986 {
+        return None;
+    }
+    free_text(h, &["LUMINAIRE"]).or_else(|| {
+        h.labels
+            .iter()
+            .find(|l| l.chars().any(char::is_alphabetic))
+            .map(|l| l.split_whitespace().collect::<Vec<_>>().join(" "))
+    })
 }
 
 /// Whether stored type C planes span exactly 360° (within [`ANGLE_TOLERANCE_DEG`]), so that

@@ -344,3 +344,34 @@ fn road_class_only_for_road_distributions() {
         "{text}"
     );
 }
+
+/// LM-63-1986 files have no keywords: `info` names the luminaire from their
+/// free text, a "LUMINAIRE:" line when there is one, else the first line
+/// with a letter; "CATALOG NUMBER:" and "LAMPS:" lines fill those fields.
+#[test]
+fn a_1986_file_is_named_by_its_free_text() {
+    let d = tmp();
+    let table = "TILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 100\n0 45 90\n0\n100 70 0\n";
+    let labelled = "     REPORT NUMBER: T1                  DATE:  11-02-2021\n     \
+                    CATALOG NUMBER: AB-12\n     LUMINAIRE: Wall light  wide\tX\n     LAMPS: LED 10 W\n";
+    std::fs::write(d.path().join("labelled.ies"), format!("{labelled}{table}")).unwrap();
+    std::fs::write(
+        d.path().join("plain.ies"),
+        format!("-\n  Stella  180-HST   spot\nERCO\n{table}"),
+    )
+    .unwrap();
+    let v = info(d.path(), "labelled.ies");
+    assert_eq!(v["standard"], "LM-63-1986", "{v}");
+    assert_eq!(v["luminaire"], "Wall light  wide", "{v}");
+    assert_eq!(v["catalogue_number"], "AB-12", "{v}");
+    assert_eq!(v["lamp"], "LED 10 W", "{v}");
+    let v = info(d.path(), "plain.ies");
+    assert_eq!(v["luminaire"], "Stella 180-HST spot", "{v}");
+    assert_eq!(v["catalogue_number"], Value::Null, "{v}");
+    let text = ok(d.path(), &["info", "plain.ies"]).stdout;
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("luminaire") && l.ends_with("Stella 180-HST spot")),
+        "{text}"
+    );
+}

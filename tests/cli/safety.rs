@@ -540,7 +540,7 @@ fn a_bad_plot_path_fails_before_any_output() {
         );
     }
     // A plot folder that cannot be made (a file is in the way).
-    let r = run(d, &["scene", "office.toml", "--plot", "a-file/maps"]);
+    let r = run(d, &["scene", "office.toml", "--out-dir", "a-file/maps"]);
     assert_eq!(r.code, Some(1), "{r:?}");
     assert!(r.stdout.is_empty(), "{r:?}");
     for args in [
@@ -579,7 +579,7 @@ fn the_plot_is_written_when_stdout_closes_early() {
             vec![
                 "scene",
                 "office.toml",
-                "--plot",
+                "--out-dir",
                 "maps",
                 "--plot-format",
                 "svg",
