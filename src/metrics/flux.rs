@@ -449,7 +449,7 @@ pub fn table_warnings(p: &Photometry) -> Vec<Warning> {
         ));
     }
     let zonal = total_lumens(p);
-    let exact = crate::sample::Sampler::new(p).total_lumens_interpolant();
+    let exact = crate::sample::Sampler::interpolant_flux_of(p);
     let big = zonal.max(exact);
     if big > 0.0 && (zonal - exact).abs() > ZONAL_INTERPOLANT_TOLERANCE * big {
         out.push(Warning::general(

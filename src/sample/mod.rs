@@ -188,18 +188,26 @@ impl Kernel {
     ///
     /// Sin: (cos x0 − (sin x1 − sin x0)/Δ, (sin x1 − sin x0)/Δ − cos x1).
     /// Cos: ((cos x0 − cos x1)/Δ − sin x0, sin x1 − (cos x0 − cos x1)/Δ).
-    fn hat_integrals(self, x0: f64, x1: f64) -> (f64, f64) {
+    ///
+    /// Takes each end as (x, sin x, cos x), so that a node shared by two
+    /// intervals is evaluated once; the flat kernel ignores the sines.
+    #[inline]
+    fn hat_integrals(
+        self,
+        (x0, s0, c0): (f64, f64, f64),
+        (x1, s1, c1): (f64, f64, f64),
+    ) -> (f64, f64) {
         let d = x1 - x0;
         match self {
             Kernel::Flat => (d / 2.0, d / 2.0),
             Kernel::Sin => {
-                let total = x0.cos() - x1.cos();
-                let w1 = (x1.sin() - x0.sin()) / d - x1.cos();
+                let total = c0 - c1;
+                let w1 = (s1 - s0) / d - c1;
                 (total - w1, w1)
             }
             Kernel::Cos => {
-                let total = x1.sin() - x0.sin();
-                let w0 = (x0.cos() - x1.cos()) / d - x0.sin();
+                let total = s1 - s0;
+                let w0 = (c0 - c1) / d - s0;
                 (w0, total - w0)
             }
         }
@@ -365,18 +373,120 @@ impl Axis {
             })
             .collect()
     }
+}
 
-    /// Per-node weights w such that Σ w f is the exact integral of the
-    /// piecewise-linear interpolant of f against the axis's kernel.
-    fn integration_weights(&self) -> Vec<f64> {
-        let mut w = vec![0.0; self.nodes.len()];
-        for (k, c) in self.nodes.windows(2).enumerate() {
-            let (w0, w1) = self.kernel.hat_integrals(c[0], c[1]);
-            w[k] += w0;
-            w[k + 1] += w1;
+/// Per-node weights w such that Σ w f is the exact integral of the
+/// piecewise-linear interpolant of f over `nodes` (radians) against `kernel`.
+fn integration_weights(nodes: &[f64], kernel: Kernel) -> Vec<f64> {
+    let mut w = vec![0.0; nodes.len()];
+    // One sine and cosine per node (not per interval end), none when flat.
+    let at = |x: f64| match kernel {
+        Kernel::Flat => (x, 0.0, 0.0),
+        Kernel::Sin | Kernel::Cos => (x, x.sin(), x.cos()),
+    };
+    let mut prev = nodes.first().map(|&x| at(x));
+    for (k, &x1) in nodes.iter().enumerate().skip(1) {
+        let next = at(x1);
+        if let Some(p) = prev {
+            let (w0, w1) = kernel.hat_integrals(p, next);
+            w[k - 1] += w0;
+            w[k] += w1;
         }
-        w
+        prev = Some(next);
     }
+    w
+}
+
+/// The full table's axes of a photometry (degrees, with the source of each
+/// node) before any value is computed: what [`Sampler::with_interpolation`]
+/// fills in and [`Sampler::interpolant_flux_of`] sums.
+struct Expansion {
+    a_src: Vec<(f64, Src)>,
+    b_src: Vec<(f64, Src)>,
+    a_kernel: Kernel,
+    b_kernel: Kernel,
+    periodic: bool,
+    a_constant: bool,
+}
+
+impl Expansion {
+    /// `None` for a dark table (an axis of fewer than two nodes).
+    fn of(p: &Photometry) -> Option<Expansion> {
+        let kind = p.photometric_type();
+        let (ha, va) = (p.horizontal_angles(), p.vertical_angles());
+        // A single angle spreads along its axis only where the zonal method
+        // reads it so (the type C planes, the B/A latitude); on the other
+        // axis it encloses no solid angle and the table is dark.
+        let (a_src, b_src, a_kernel, b_kernel, periodic) = match kind {
+            PhotometricType::C => (
+                c_plane_nodes(ha, p.symmetry()),
+                clip_nodes(own(va), 0.0, 180.0, false),
+                Kernel::Flat,
+                Kernel::Sin,
+                true,
+            ),
+            PhotometricType::B => (
+                mirrored_nodes(ha, 90.0, true),
+                mirrored_nodes(va, 180.0, false),
+                Kernel::Cos,
+                Kernel::Flat,
+                false,
+            ),
+            PhotometricType::A => (
+                mirrored_nodes(ha, 180.0, false),
+                mirrored_nodes(va, 90.0, true),
+                Kernel::Flat,
+                Kernel::Cos,
+                false,
+            ),
+        };
+        let a_constant = kind == PhotometricType::C && ha.len() == 1;
+        (a_src.len() >= 2 && b_src.len() >= 2).then_some(Expansion {
+            a_src,
+            b_src,
+            a_kernel,
+            b_kernel,
+            periodic,
+            a_constant,
+        })
+    }
+
+    /// Every value of the full table (absolute candela, finite, ≥ 0), `a`
+    /// outer, `b` inner.
+    #[inline]
+    fn for_each_value(&self, p: &Photometry, mut f: impl FnMut(f64)) {
+        let cd = self.candela(p);
+        for (_, sa) in &self.a_src {
+            for (_, sb) in &self.b_src {
+                f(expanded(&cd, sa, sb));
+            }
+        }
+    }
+
+    /// The stored value (plane, angle) of `p` in absolute candela, ≥ 0.
+    fn candela<'p>(&self, p: &'p Photometry) -> impl Fn(usize, usize) -> f64 + 'p {
+        let nv = p.vertical_angles().len();
+        let scale = p.candela_scale();
+        let stored = p.values();
+        move |h: usize, v: usize| (stored[h * nv + v] * scale).max(0.0)
+    }
+
+    fn a_radians(&self) -> Vec<f64> {
+        self.a_src.iter().map(|(d, _)| d.to_radians()).collect()
+    }
+
+    fn b_radians(&self) -> Vec<f64> {
+        self.b_src.iter().map(|(d, _)| d.to_radians()).collect()
+    }
+}
+
+/// The full table's value at the nodes from `sa` (plane) and `sb` (angle),
+/// from the stored candela `cd`: finite and ≥ 0.
+#[inline(always)]
+fn expanded(cd: &impl Fn(usize, usize) -> f64, sa: &Src, sb: &Src) -> f64 {
+    let col = |h: usize| (1.0 - sb.t) * cd(h, sb.i0) + sb.t * cd(h, sb.i1);
+    let v = (1.0 - sa.t) * col(sa.i0) + sa.t * col(sa.i1);
+    if v.is_finite() { v.max(0.0) } else { 0.0 }
 }
 
 /// Intensity in any direction of one photometry; see the module docs.
@@ -413,53 +523,52 @@ impl Sampler {
     #[must_use]
     pub fn with_interpolation(p: &Photometry, interpolation: Interpolation) -> Sampler {
         let kind = p.photometric_type();
-        let (ha, va) = (p.horizontal_angles(), p.vertical_angles());
-        // A single angle spreads along its axis only where the zonal method
-        // reads it so (the type C planes, the B/A latitude); on the other
-        // axis it encloses no solid angle and the table is dark.
-        let (a_src, b_src, a_kernel, b_kernel, periodic) = match kind {
-            PhotometricType::C => (
-                c_plane_nodes(ha, p.symmetry()),
-                clip_nodes(own(va), 0.0, 180.0, false),
-                Kernel::Flat,
-                Kernel::Sin,
-                true,
-            ),
-            PhotometricType::B => (
-                mirrored_nodes(ha, 90.0, true),
-                mirrored_nodes(va, 180.0, false),
-                Kernel::Cos,
-                Kernel::Flat,
-                false,
-            ),
-            PhotometricType::A => (
-                mirrored_nodes(ha, 180.0, false),
-                mirrored_nodes(va, 90.0, true),
-                Kernel::Flat,
-                Kernel::Cos,
-                false,
-            ),
-        };
-        let a_constant = kind == PhotometricType::C && ha.len() == 1;
-        if a_src.len() < 2 || b_src.len() < 2 {
+        let Some(x) = Expansion::of(p) else {
             return Sampler::dark(kind, interpolation);
-        }
-        let nv = va.len();
-        let scale = p.candela_scale();
-        let stored = p.values();
-        let cd = |h: usize, v: usize| (stored[h * nv + v] * scale).max(0.0);
-        let mut values = Vec::with_capacity(a_src.len() * b_src.len());
-        for (_, sa) in &a_src {
-            for (_, sb) in &b_src {
-                let col = |h: usize| (1.0 - sb.t) * cd(h, sb.i0) + sb.t * cd(h, sb.i1);
-                let v = (1.0 - sa.t) * col(sa.i0) + sa.t * col(sa.i1);
-                values.push(if v.is_finite() { v.max(0.0) } else { 0.0 });
-            }
-        }
-        let rad = |n: &[(f64, Src)]| n.iter().map(|(d, _)| d.to_radians()).collect::<Vec<_>>();
-        let a = Axis::new(rad(&a_src), periodic && !a_constant, a_kernel);
-        let b = Axis::new(rad(&b_src), false, b_kernel);
-        Sampler::from_parts(kind, interpolation, a, b, values, a_constant)
+        };
+        let mut values = Vec::with_capacity(x.a_src.len() * x.b_src.len());
+        x.for_each_value(p, |v| values.push(v));
+        let a = Axis::new(x.a_radians(), x.periodic && !x.a_constant, x.a_kernel);
+        let b = Axis::new(x.b_radians(), false, x.b_kernel);
+        Sampler::from_parts(kind, interpolation, a, b, values, x.a_constant)
+    }
+
+    /// [`Sampler::new`]`(p).`[`total_lumens_interpolant`](Self::total_lumens_interpolant)
+    /// without building the sampler: the same values summed in the same
+    /// order (so the same bits), but no table, no maximum and no slopes are
+    /// kept. What the readers' coarse-grid check needs.
+    pub(crate) fn interpolant_flux_of(p: &Photometry) -> f64 {
+        let Some(x) = Expansion::of(p) else {
+            // A dark sampler's flux.
+            return 0.0;
+        };
+        let wa = integration_weights(&x.a_radians(), x.a_kernel);
+        let wb = integration_weights(&x.b_radians(), x.b_kernel);
+        let cd = x.candela(p);
+        // A column that is a copy of one stored plane (the symmetry folds
+        // make up to five of each) has the same values, so the same sum.
+        let mut copies: Vec<Option<f64>> = vec![None; p.horizontal_angles().len()];
+        x.a_src
+            .iter()
+            .zip(&wa)
+            .map(|((_, sa), wa)| {
+                let plain = sa.i0 == sa.i1 && sa.t.to_bits() == 0;
+                let known = if plain { copies[sa.i0] } else { None };
+                let sum = known.unwrap_or_else(|| {
+                    let sum = x
+                        .b_src
+                        .iter()
+                        .zip(&wb)
+                        .map(|((_, sb), w)| expanded(&cd, sa, sb) * w)
+                        .sum::<f64>();
+                    if plain {
+                        copies[sa.i0] = Some(sum);
+                    }
+                    sum
+                });
+                wa * sum
+            })
+            .sum::<f64>()
     }
 
     fn from_parts(
@@ -471,7 +580,10 @@ impl Sampler {
         a_constant: bool,
     ) -> Sampler {
         let max = values.iter().copied().fold(0.0, f64::max);
-        let (wa, wb) = (a.integration_weights(), b.integration_weights());
+        let (wa, wb) = (
+            integration_weights(&a.nodes, a.kernel),
+            integration_weights(&b.nodes, b.kernel),
+        );
         let nb = b.len();
         let flux = values
             .chunks_exact(nb)
@@ -889,7 +1001,11 @@ fn clip_nodes(mut ext: Vec<(f64, usize)>, lo: f64, hi: f64, constant: bool) -> V
         let k = ext.first().map_or(0, |e| e.1);
         return vec![(lo, Src::one(k)), (hi, Src::one(k))];
     }
-    ext.sort_by(|x, y| x.0.total_cmp(&y.0));
+    // Stable, so a list already in order (the measured angles) is left as
+    // it is: the test saves the sort.
+    if !ext.is_sorted_by(|x, y| x.0.total_cmp(&y.0).is_le()) {
+        ext.sort_by(|x, y| x.0.total_cmp(&y.0));
+    }
     ext.dedup_by(|later, earlier| (later.0 - earlier.0).abs() < crate::model::ANGLE_TOLERANCE_DEG);
     for e in &mut ext {
         if (e.0 - lo).abs() < crate::model::ANGLE_TOLERANCE_DEG {

@@ -726,3 +726,13 @@ fn batch_refuses_mismatched_lengths_and_writes_nothing() {
     assert_eq!(out, [100.0; 2]);
     s.intensity_batch(&[], &mut []).unwrap();
 }
+
+proptest! {
+    /// The readers' coarse-grid check sums the same values in the same order
+    /// as the sampler: the same flux, bit for bit, in every layout and type.
+    #[test]
+    fn interpolant_flux_of_equals_the_samplers(p in arb_any_table()) {
+        let want = Sampler::new(&p).total_lumens_interpolant();
+        prop_assert_eq!(Sampler::interpolant_flux_of(&p).to_bits(), want.to_bits());
+    }
+}
