@@ -90,6 +90,11 @@ impl Band {
         }
     }
 
+    /// Whether this is [`Band::ALL`].
+    fn is_all(&self) -> bool {
+        self.lo_deg == f64::NEG_INFINITY && self.hi_deg == f64::INFINITY
+    }
+
     /// Weights on I₁ and I₂ of the type C interval [g1, g2] (cosines c1, c2)
     /// clipped to the band, with I linear in γ inside the interval.
     #[inline]
@@ -172,7 +177,7 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
             for k in first..=last {
                 // γ outside 0–180 is not a direction: clamping makes its
                 // intervals weigh 0 instead of negative.
-                cosines[k + 1 - start] = cos_deg_0_180(v[k].clamp(0.0, 180.0));
+                cosines[k + 1 - start] = cos_deg(v[k].clamp(0.0, 180.0));
             }
         }
         let cos_at = |k: usize| cosines[k + 1 - start];
@@ -180,6 +185,10 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         // cost only their own width.
         let mut live = [(0usize, 0usize); Z];
         for ((row, band), live) in weights.iter_mut().zip(bands).zip(&mut live) {
+            if ty == PhotometricType::C && band.is_all() {
+                *live = all_weights(&cosines[..len + 2], start, nv, &mut row[..len]);
+                continue;
+            }
             let (mut lo, mut hi) = (len, 0);
             for (i, slot) in row[..len].iter_mut().enumerate() {
                 let k = start + i;
@@ -247,6 +256,54 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
     total
 }
 
+/// The type C vertical weights of [`Band::ALL`] for the angles
+/// `start..start + row.len()` of `nv`, from their cosines (`cosines[i]` is
+/// the cosine of angle `start − 1 + i`), and the range of non-zero weights:
+/// what the general loop of [`integrate`] computes, by the same operations
+/// (so the same bits), without its clipping tests. Every interval of finite
+/// angles lies in the band, so [`Band::c_interval`] gives ½(cos γ₁ − cos γ₂)
+/// to both of its ends; the interior loop is free of branches.
+fn all_weights(cosines: &[f64], start: usize, nv: usize, row: &mut [f64]) -> (usize, usize) {
+    let len = row.len();
+    let half = |a: f64, b: f64| 0.5 * (a - b);
+    let weight = |i: usize| {
+        let k = start + i;
+        let mut e = 0.0;
+        if k > 0 {
+            e += half(cosines[i], cosines[i + 1]);
+        }
+        if k + 1 < nv {
+            e += half(cosines[i + 1], cosines[i + 2]);
+        }
+        e
+    };
+    // The first and last angles of the table have one interval; the others two.
+    let first = usize::from(start == 0).min(len);
+    let last = if start + len == nv { len - 1 } else { len };
+    let last = last.max(first);
+    for (i, slot) in row.iter_mut().enumerate().take(first) {
+        *slot = weight(i);
+    }
+    for ((slot, c), i) in row[first..last]
+        .iter_mut()
+        .zip(cosines[first..].windows(3))
+        .zip(first..)
+    {
+        debug_assert!(start + i > 0 && start + i + 1 < nv);
+        *slot = (0.0 + half(c[0], c[1])) + half(c[1], c[2]);
+    }
+    for (i, slot) in row.iter_mut().enumerate().skip(last) {
+        *slot = weight(i);
+    }
+    match (
+        row.iter().position(|&e| e != 0.0),
+        row.iter().rposition(|&e| e != 0.0),
+    ) {
+        (Some(lo), Some(hi)) => (lo, hi + 1),
+        _ => (0, 0),
+    }
+}
+
 /// cos γ for γ in [0, 180] degrees, within an ulp of libm's, without its
 /// general range reduction (which made the cosines most of the cost of a
 /// small table: 361 `cos` calls are about 4 µs, the dot product 0.2 µs).
@@ -259,7 +316,7 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
 #[inline]
 // The kernel coefficients as fdlibm publishes them.
 #[allow(clippy::excessive_precision)]
-fn cos_deg_0_180(gamma: f64) -> f64 {
+const fn cos_deg_0_180(gamma: f64) -> f64 {
     const S1: f64 = -1.666_666_666_666_663_24e-1;
     const S2: f64 = 8.333_333_333_322_489_46e-3;
     const S3: f64 = -1.984_126_982_985_794_93e-4;
@@ -292,6 +349,42 @@ fn cos_deg_0_180(gamma: f64) -> f64 {
         let one = 1.0 - hz;
         let c = one + (((1.0 - one) - hz) + z * r);
         if q == 0.0 { c } else { -c }
+    }
+}
+
+/// Table steps per degree of [`COS_TABLE`].
+const COS_TABLE_STEPS: usize = 10;
+
+/// (γ, [`cos_deg_0_180`]\(γ)) for γ at every tenth of a degree of [0, 180],
+/// computed at compile time by the same function (floating-point arithmetic
+/// is IEEE round-to-nearest in `const` evaluation too, so the entries are the
+/// bits the function gives at run time). γ is stored beside its cosine (the
+/// f64 nearest k/10, as a file's "0.1" parses) so that a hit is checked by
+/// one comparison and one cache line.
+static COS_TABLE: [(f64, f64); 180 * COS_TABLE_STEPS + 1] = cos_table();
+
+const fn cos_table() -> [(f64, f64); 180 * COS_TABLE_STEPS + 1] {
+    let mut t = [(0.0, 0.0); 180 * COS_TABLE_STEPS + 1];
+    let mut k = 0;
+    while k < t.len() {
+        let g = k as f64 / COS_TABLE_STEPS as f64;
+        t[k] = (g, cos_deg_0_180(g));
+        k += 1;
+    }
+    t
+}
+
+/// [`cos_deg_0_180`] (the same bits), from [`COS_TABLE`] when γ is a tenth of
+/// a degree, as the vertical angles of nearly every file are: on a
+/// 361-angle plane the polynomial was most of the flux's cost.
+#[inline]
+fn cos_deg(gamma: f64) -> f64 {
+    // The nearest tenth by the rounding of the addition (no saturating
+    // conversion); γ in [0, 180] gives k ≤ 1800, NaN some k that misses.
+    let k = (gamma * COS_TABLE_STEPS as f64 + crate::geometry::ROUND_MAGIC).to_bits() as u32;
+    match COS_TABLE.get(k as usize) {
+        Some(&(g, c)) if g == gamma => c,
+        _ => cos_deg_0_180(gamma),
     }
 }
 
@@ -652,6 +745,14 @@ mod tests {
             );
         }
         assert_eq!(cos_deg_0_180(0.0), 1.0);
+        // The table gives the function's bits, on and off its tenths.
+        for k in 0..=18_000 {
+            for g in [f64::from(k) / 100.0, f64::from(k) * 0.01] {
+                assert_eq!(cos_deg(g).to_bits(), cos_deg_0_180(g).to_bits(), "{g}");
+            }
+        }
+        assert_eq!(cos_deg(0.1), cos_deg_0_180(0.1));
+        assert_eq!(cos_deg(180.0), -1.0);
         assert_eq!(cos_deg_0_180(180.0), -1.0);
         assert_eq!(cos_deg_0_180(90.0), 0.0);
     }
@@ -1146,6 +1247,46 @@ mod tests {
             }
         }
         (vv, hh, out)
+    }
+
+    proptest! {
+        /// The branch-free weights of the whole sphere give the bits of the
+        /// general clipped loop (a band wider than every angle), on vertical
+        /// lists of up to 300 angles (several chunks), partial ranges included.
+        #[test]
+        fn whole_sphere_weights_equal_the_clipped_loop(
+            steps in prop::collection::vec(0.01f64..1.0, 1..300),
+            from in 0.0f64..90.0,
+            to in 90.0f64..180.0,
+            tenths in any::<bool>(),
+            planes in 1usize..4,
+            seed in any::<u64>(),
+        ) {
+            let total: f64 = steps.iter().sum();
+            let mut acc = 0.0;
+            let mut v = vec![from];
+            for s in &steps {
+                acc += s;
+                let g = from + (to - from) * acc / total;
+                v.push(if tenths { (g * 10.0).round() / 10.0 } else { g });
+            }
+            v.dedup_by(|b, a| *b - *a < 2.0 * crate::model::ANGLE_TOLERANCE_DEG);
+            prop_assume!(v.windows(2).all(|w| w[1] > w[0]));
+            let h: Vec<f64> = (0..planes).map(|k| 30.0 * k as f64).collect();
+            let mut x = seed | 1;
+            let vals: Vec<f64> = (0..v.len() * planes)
+                .map(|_| {
+                    x ^= x << 13;
+                    x ^= x >> 7;
+                    x ^= x << 17;
+                    (x % 10_000) as f64 / 7.0 - 50.0
+                })
+                .collect();
+            let p = photometry(v, h, vals);
+            let [all] = integrate(&p, &[Band::ALL]);
+            let [wide] = integrate(&p, &[Band::new(-1000.0, 1000.0)]);
+            prop_assert_eq!(all.to_bits(), wide.to_bits(), "{} vs {}", all, wide);
+        }
     }
 
     proptest! {
