@@ -36,10 +36,10 @@ pub const MAX_BAKED_SIZE: usize = 8192;
 /// An octahedral table of intensity (candela, f32) baked from a [`Sampler`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct BakedSampler {
-    n: usize,
-    half_n: f32,
+    pub(super) n: usize,
+    pub(super) half_n: f32,
     /// `(n + 1)²` vertex values, row by row (v outer, u fastest).
-    values: Vec<f32>,
+    pub(super) values: Vec<f32>,
 }
 
 /// Octahedral coordinates in [−1, 1]² of a direction of any length; `None`
@@ -56,6 +56,20 @@ fn octahedral(d: Vec3) -> Option<(f32, f32)> {
     let (fx, fy) = ((1.0 - py.abs()).copysign(px), (1.0 - px.abs()).copysign(py));
     let upper = d.z >= 0.0;
     Some((if upper { px } else { fx }, if upper { py } else { fy }))
+}
+
+/// [`octahedral`] without the early return, for the lanes of a batch block:
+/// (u, v, whether the direction is valid); u and v are unspecified (but no
+/// panic) when it is not. The same operations, so the same bits.
+#[inline(always)]
+pub(super) fn octahedral_lanes(x: f32, y: f32, z: f32) -> (f32, f32, bool) {
+    let l1 = x.abs() + y.abs() + z.abs();
+    let ok = l1 > 0.0 && l1.is_finite();
+    let inv = 1.0 / l1;
+    let (px, py) = (x * inv, y * inv);
+    let (fx, fy) = ((1.0 - py.abs()).copysign(px), (1.0 - px.abs()).copysign(py));
+    let upper = z >= 0.0;
+    (if upper { px } else { fx }, if upper { py } else { fy }, ok)
 }
 
 /// The unit direction of octahedral coordinates (inverse of [`octahedral`]).

@@ -20,6 +20,22 @@ use glam::{DVec3, Vec3};
 use super::{BakedSampler, Frame, Interpolation, Sampler};
 use crate::error::{Error, Result};
 
+/// Directions per block of the baked batch loops.
+const BAKED_LANES: usize = 8;
+
+/// ⌊f⌋ for 0 ≤ f ≤ 2²² (what `f as usize` gives there), in operations that
+/// vectorise on baseline x86-64 (a float → integer `as` is a scalar
+/// conversion with saturation tests per lane): adding 2²³ rounds f to an
+/// integer held in the low mantissa bits, less one where that rounded up.
+/// Other inputs give an unspecified value (no panic).
+#[inline(always)]
+fn floor_lane(f: f32) -> i32 {
+    const MAGIC: f32 = 8_388_608.0;
+    let r = f + MAGIC;
+    let rounded = (r.to_bits() & 0x007f_ffff) as i32;
+    rounded - i32::from(r - MAGIC > f)
+}
+
 /// `Err` unless every slice of a batch has the output's length.
 fn check_lengths(out: usize, inputs: &[usize]) -> Result<()> {
     match inputs.iter().find(|&&n| n != out) {
@@ -117,7 +133,17 @@ impl BakedSampler {
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
     pub fn intensity_batch(&self, dirs: &[Vec3], out: &mut [f32]) -> Result<()> {
         check_lengths(out.len(), &[dirs.len()])?;
-        for (o, &d) in out.iter_mut().zip(dirs) {
+        let mut blocks = dirs.chunks_exact(BAKED_LANES);
+        let mut outs = out.chunks_exact_mut(BAKED_LANES);
+        for (d, o) in (&mut blocks).zip(&mut outs) {
+            let (x, y, z) = (
+                std::array::from_fn(|k| d[k].x),
+                std::array::from_fn(|k| d[k].y),
+                std::array::from_fn(|k| d[k].z),
+            );
+            self.block(&x, &y, &z, o);
+        }
+        for (o, &d) in outs.into_remainder().iter_mut().zip(blocks.remainder()) {
             *o = self.intensity_f32(d);
         }
         Ok(())
@@ -136,10 +162,71 @@ impl BakedSampler {
         out: &mut [f32],
     ) -> Result<()> {
         check_lengths(out.len(), &[xs.len(), ys.len(), zs.len()])?;
-        for (o, ((&x, &y), &z)) in out.iter_mut().zip(xs.iter().zip(ys).zip(zs)) {
+        let (mut bx, mut by, mut bz) = (
+            xs.chunks_exact(BAKED_LANES),
+            ys.chunks_exact(BAKED_LANES),
+            zs.chunks_exact(BAKED_LANES),
+        );
+        let mut outs = out.chunks_exact_mut(BAKED_LANES);
+        for (((x, y), z), o) in (&mut bx).zip(&mut by).zip(&mut bz).zip(&mut outs) {
+            let block = |s: &[f32]| -> [f32; BAKED_LANES] { std::array::from_fn(|k| s[k]) };
+            self.block(&block(x), &block(y), &block(z), o);
+        }
+        let rest = bx
+            .remainder()
+            .iter()
+            .zip(by.remainder())
+            .zip(bz.remainder());
+        for (o, ((&x, &y), &z)) in outs.into_remainder().iter_mut().zip(rest) {
             *o = self.intensity_f32(Vec3::new(x, y, z));
         }
         Ok(())
+    }
+
+    /// [`intensity_f32`](Self::intensity_f32) for one block of directions
+    /// `(x[k], y[k], z[k])`, into `out` (`BAKED_LANES` long): the same
+    /// operations in two passes, first the cells and fractions of every lane
+    /// in straight-line code (no branch, no call: the compiler runs the lanes
+    /// side by side in vector registers), then the fetch and blend per lane.
+    #[inline(always)]
+    fn block(
+        &self,
+        x: &[f32; BAKED_LANES],
+        y: &[f32; BAKED_LANES],
+        z: &[f32; BAKED_LANES],
+        out: &mut [f32],
+    ) {
+        let (n, half_n) = (self.n, self.half_n);
+        let nf = n as f32;
+        let last = (n - 1) as i32;
+        let mut cell = [0i32; BAKED_LANES];
+        let mut tu = [0.0f32; BAKED_LANES];
+        let mut tv = [0.0f32; BAKED_LANES];
+        let mut valid = [false; BAKED_LANES];
+        for k in 0..BAKED_LANES {
+            let (u, v, ok) = super::baked::octahedral_lanes(x[k], y[k], z[k]);
+            let fu = ((u + 1.0) * half_n).clamp(0.0, nf);
+            let fv = ((v + 1.0) * half_n).clamp(0.0, nf);
+            let i = floor_lane(fu).min(last);
+            let j = floor_lane(fv).min(last);
+            tu[k] = fu - i as f32;
+            tv[k] = fv - j as f32;
+            cell[k] = j * (n as i32 + 1) + i;
+            valid[k] = ok;
+        }
+        let row = n + 1;
+        for k in 0..BAKED_LANES {
+            let c = if valid[k] { cell[k] as usize } else { 0 };
+            // The four corners lie in one slice: one bounds check, not four.
+            let t = &self.values[c..c + row + 2];
+            let lo = t[0] + tu[k] * (t[1] - t[0]);
+            let hi = t[row] + tu[k] * (t[row + 1] - t[row]);
+            out[k] = if valid[k] {
+                lo + tv[k] * (hi - lo)
+            } else {
+                0.0
+            };
+        }
     }
 
     /// [`intensity`](Self::intensity) toward each of `dirs` (f64 in and out,
@@ -153,5 +240,27 @@ impl BakedSampler {
             *o = self.intensity(d);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor_lane;
+
+    #[test]
+    fn floor_lane_is_the_truncating_conversion_on_its_range() {
+        let mut f = 0.0f32;
+        while f <= 4_200_000.0 {
+            // The neighbouring floats by their bits (`next_up` is newer than
+            // the crate's minimum Rust).
+            let up = f32::from_bits(f.to_bits() + 1);
+            let below_next = f32::from_bits((f + 1.0).to_bits() - 1);
+            for g in [f, up, f + 0.5, below_next] {
+                if g <= 4_194_304.0 {
+                    assert_eq!(floor_lane(g), g as i32, "{g}");
+                }
+            }
+            f = if f < 1100.0 { f + 0.25 } else { f * 1.01 + 1.0 };
+        }
     }
 }
