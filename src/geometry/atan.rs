@@ -209,6 +209,15 @@ pub(crate) fn atan2_finite(y: f64, x: f64) -> f64 {
 #[inline(always)]
 #[must_use]
 pub(crate) fn polar_angle(rho2: f64, w: f64) -> f64 {
+    let (r, q) = polar_ratio(rho2, w);
+    polar_finish(r, q)
+}
+
+/// The first half of [`polar_angle`]: the reduced ratio in [0, 1] and the
+/// octant code, in arithmetic only (no table), so that a batch can run it
+/// for several directions side by side in vector registers.
+#[inline(always)]
+pub(crate) fn polar_ratio(rho2: f64, w: f64) -> (f64, u64) {
     let aw = w.abs();
     let steep = rho2 > aw * aw;
     let rho = rho2.sqrt();
@@ -218,8 +227,14 @@ pub(crate) fn polar_angle(rho2: f64, w: f64) -> f64 {
     } else {
         rho * (1.0 / aw)
     };
+    (r, u64::from(steep) | u64::from(w < 0.0) << 1)
+}
+
+/// The second half of [`polar_angle`], from [`polar_ratio`]'s values.
+#[inline(always)]
+pub(crate) fn polar_finish(r: f64, q: u64) -> f64 {
     let a = atan_unit(r);
-    let q = usize::from(steep) | usize::from(w < 0.0) << 1;
+    let q = (q & 3) as usize;
     OCTANT_OFFSET[q] + f64::from_bits(a.to_bits() ^ OCTANT_NEGATE[q])
 }
 
@@ -245,9 +260,25 @@ const AZIMUTH_NEGATE: [u64; 8] = [0, 1 << 63, 1 << 63, 0, 1 << 63, 0, 0, 1 << 63
 #[inline(always)]
 #[must_use]
 pub(crate) fn azimuth(y: f64, x: f64) -> f64 {
+    let (r, q) = azimuth_ratio(y, x);
+    azimuth_finish(r, q)
+}
+
+/// The first half of [`azimuth`] (as [`polar_ratio`] is of [`polar_angle`]).
+#[inline(always)]
+pub(crate) fn azimuth_ratio(y: f64, x: f64) -> (f64, u64) {
     let (r, steep) = octant_ratio(y, x);
+    (
+        r,
+        u64::from(steep) | u64::from(x < 0.0) << 1 | u64::from(y < 0.0) << 2,
+    )
+}
+
+/// The second half of [`azimuth`], from [`azimuth_ratio`]'s values.
+#[inline(always)]
+pub(crate) fn azimuth_finish(r: f64, q: u64) -> f64 {
     let a = atan_unit(r);
-    let q = usize::from(steep) | usize::from(x < 0.0) << 1 | usize::from(y < 0.0) << 2;
+    let q = (q & 7) as usize;
     AZIMUTH_OFFSET[q] + f64::from_bits(a.to_bits() ^ AZIMUTH_NEGATE[q])
 }
 

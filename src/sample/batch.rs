@@ -19,6 +19,10 @@ use glam::{DVec3, Vec3};
 
 use super::{BakedSampler, Frame, Interpolation, Sampler};
 use crate::error::{Error, Result};
+use crate::geometry::{azimuth_finish, azimuth_ratio, normal_or_above, polar_finish, polar_ratio};
+
+/// Directions per block of the exact batch loops (type C, bilinear).
+const EXACT_LANES: usize = 8;
 
 /// Directions per block of the baked batch loops.
 const BAKED_LANES: usize = 8;
@@ -119,8 +123,74 @@ impl Sampler {
         out: &mut [O],
         store: impl Fn(f64) -> O,
     ) {
+        if matches!(frame, Frame::C | Frame::Rotational) && interpolation == Interpolation::Bilinear
+        {
+            // Blocks of EXACT_LANES directions, the tail one by one.
+            let mut block = [DVec3::ZERO; EXACT_LANES];
+            let mut filled = 0;
+            let mut at = 0;
+            for d in dirs {
+                block[filled] = d;
+                filled += 1;
+                if filled == EXACT_LANES {
+                    self.block_c(frame, &block, &mut out[at..at + EXACT_LANES], &store);
+                    at += EXACT_LANES;
+                    filled = 0;
+                }
+            }
+            for (o, &d) in out[at..].iter_mut().zip(&block[..filled]) {
+                *o = store(self.eval(frame, interpolation, d));
+            }
+            return;
+        }
         for (o, d) in out.iter_mut().zip(dirs) {
             *o = store(self.eval(frame, interpolation, d));
+        }
+    }
+
+    /// [`eval`](Sampler::eval) of a type C frame (with or without planes)
+    /// in bilinear mode for one block of directions, in three passes: the
+    /// octant ratios and codes of every lane (arithmetic only, which the
+    /// compiler packs into vector registers), then each lane's table
+    /// arctangents and cell. The same operations per lane as the scalar path,
+    /// so the same bits. A block with a direction too short or too long to
+    /// square (or not finite) goes the scalar way.
+    #[inline(always)]
+    fn block_c<O>(
+        &self,
+        frame: Frame,
+        dirs: &[DVec3; EXACT_LANES],
+        out: &mut [O],
+        store: &impl Fn(f64) -> O,
+    ) {
+        let normal = dirs
+            .iter()
+            .fold(true, |all, d| all & normal_or_above(d.length_squared()));
+        if !normal {
+            for (o, &d) in out.iter_mut().zip(dirs) {
+                *o = store(self.eval(frame, Interpolation::Bilinear, d));
+            }
+            return;
+        }
+        let mut rg = [0.0; EXACT_LANES];
+        let mut qg = [0u64; EXACT_LANES];
+        let mut rc = [0.0; EXACT_LANES];
+        let mut qc = [0u64; EXACT_LANES];
+        for k in 0..EXACT_LANES {
+            let d = dirs[k];
+            (rg[k], qg[k]) = polar_ratio(d.x * d.x + d.y * d.y, -d.z);
+            if frame == Frame::C {
+                (rc[k], qc[k]) = azimuth_ratio(d.y, d.x);
+            }
+        }
+        for k in 0..EXACT_LANES {
+            let b = polar_finish(rg[k], qg[k]);
+            let a = if frame == Frame::C {
+                azimuth_finish(rc[k], qc[k])
+            } else {
+                0.0
+            };
+            out[k] = store(self.lookup_in(frame, Interpolation::Bilinear, a, b));
         }
     }
 }
