@@ -8,11 +8,16 @@
 //! (no dispatch, no call) whose independent iterations the processor overlaps.
 //! [`BakedSampler::intensity_batch`] does the same for the baked table.
 //!
-//! Method: the loops are plain Rust on stable, not explicit SIMD: the exact
-//! lookup is two table-driven arctangents and a table fetch per direction
-//! (gathers from data-dependent rows), which x86-64's baseline SSE2 cannot
-//! vectorise; what the batch removes is the per-call overhead and the
-//! dependency between calls. No call allocates. A length mismatch is an
+//! Method: plain Rust on stable, no explicit SIMD. The baked batch and the
+//! exact batch of type C tables in bilinear mode run blocks of 8 directions
+//! in passes: first the arithmetic of every lane (octahedral coordinates and
+//! cells; the octant ratios, square roots and divisions of the arctangents)
+//! in straight-line code, which the compiler packs into SSE2 vector
+//! instructions (checked with `objdump`), then per lane what baseline x86-64
+//! cannot vectorise, the table-driven arctangent and the cell fetch (gathers
+//! from data-dependent rows). Each lane runs the scalar path's operations, so
+//! the values are the same bits. Other frames and smooth mode take one
+//! direction at a time. No call allocates. A length mismatch is an
 //! [`Error::Argument`] and nothing is written.
 
 use glam::{DVec3, Vec3};
