@@ -702,7 +702,7 @@ fn batch_refuses_mismatched_lengths_and_writes_nothing() {
     let mut out = [7.0f32; 2];
     assert!(matches!(
         s.intensity_batch(&dirs, &mut out),
-        Err(crate::Error::Argument(_))
+        Err(crate::error::Error::Argument(_))
     ));
     assert!(baked.intensity_batch(&dirs, &mut out).is_err());
     let xs = [0.0f32; 2];
