@@ -8,7 +8,7 @@
 //! # Zone fluxes
 //!
 //! Φ₁ … Φ₉ are the luminaire's lumens in the downward 10° zones of γ
-//! (0–10°, …, 80–90°) by the industry zonal method ([`zone_lumens`]);
+//! (0–10°, …, 80–90°) by the industry zonal method ([`zone_lumens`](crate::metrics::zone_lumens));
 //! Φ_down = ΣΦ_N and Φ_up is the zone 90–180°. The shares D = Φ_down/Φ_ref and
 //! U = Φ_up/Φ_ref are relative to the rated lamp lumens, or, for absolute
 //! photometry (no lamp lumens), to the luminaire's own flux
@@ -44,7 +44,7 @@
 //! which compares these with what a file declares.
 
 use crate::error::{Error, Result};
-use crate::metrics::{total_lumens, zone_lumens};
+use crate::metrics::{Band, integrate, total_lumens};
 use crate::model::{PhotometricType, Photometry};
 use crate::sample::resample_type_c;
 
@@ -127,13 +127,17 @@ pub fn zone_fluxes(p: &Photometry) -> Result<ZoneFluxes> {
         resampled = as_type_c(p)?;
         &resampled
     };
+    // The nine downward 10° zones and the upward half in one pass over the
+    // table (each band is summed as `zone_lumens` sums it alone).
+    let bands: [Band; 10] = std::array::from_fn(|n| match n {
+        9 => Band::new(90.0, 180.0),
+        _ => Band::new(10.0 * n as f64, 10.0 * n as f64 + 10.0),
+    });
+    let lumens = integrate(c, &bands);
     let mut zone = [0.0; 9];
-    for (n, z) in zone.iter_mut().enumerate() {
-        let from = 10.0 * n as f64;
-        *z = zone_lumens(c, from, from + 10.0)?;
-    }
+    zone.copy_from_slice(&lumens[..9]);
     let downward_lumens = zone.iter().sum();
-    let upward_lumens = zone_lumens(c, 90.0, 180.0)?;
+    let upward_lumens = lumens[9];
     let (reference_lumens, reference) = match p.lamp_lumens() {
         Some(lamp) if !p.is_absolute() => (lamp, FluxReference::Lamp),
         _ => (total_lumens(p), FluxReference::Luminaire),
