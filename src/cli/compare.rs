@@ -6,12 +6,12 @@ use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use gonio::plot::{DiagramSpec, Overlaid};
+use gonio::plot::DiagramSpec;
 use gonio::sample::Sampler;
 use gonio::summary::Summary;
 
 use super::PlotLook;
-use super::plot::{ImageOutput, Kind};
+use super::plot::{ImageOutput, Kind, Loaded};
 use super::table::{TableFormat, csv_field};
 
 /// Arguments of `gonio compare`.
@@ -331,33 +331,19 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(g) = args.gammas.iter().find(|g| !(0.0..=180.0).contains(*g)) {
         anyhow::bail!("--gammas: every γ must be between 0 and 180 degrees, got {g}");
     }
-    let photometries = args
-        .files
-        .iter()
-        .map(super::read)
-        .collect::<gonio::Result<Vec<_>>>()?;
-    let samplers: Vec<Sampler> = photometries.iter().map(Sampler::new).collect();
-    let names: Vec<String> = args.files.iter().map(|f| super::plot::name_of(f)).collect();
+    let loaded = Loaded::read(&args.files)?;
+    let (photometries, samplers, names) = (&loaded.photometries, &loaded.samplers, &loaded.names);
     let summaries: Vec<Summary> = photometries.iter().map(Summary::of).collect();
     let table = compare(
         names.clone(),
         &summaries,
-        &samplers,
+        samplers,
         &args.planes,
         &args.gammas,
     );
     let to_stdout = args.output.as_deref().is_some_and(super::plot::is_stdout);
     if let Some((path, format, options)) = image {
-        let files: Vec<Overlaid<'_>> = photometries
-            .iter()
-            .zip(&samplers)
-            .zip(&names)
-            .map(|((p, s), n)| Overlaid {
-                name: n,
-                photometry: p,
-                sampler: s,
-            })
-            .collect();
+        let files = loaded.overlaid();
         let spec = DiagramSpec {
             planes_deg: args.planes.clone(),
             per_kilolumen: false,

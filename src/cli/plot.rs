@@ -137,6 +137,43 @@ pub(crate) fn name_of(path: &Path) -> String {
     )
 }
 
+/// The files of an overlay, read: each photometry, its sampler and its
+/// legend name ([`name_of`]), in the order given.
+pub(crate) struct Loaded {
+    pub(crate) photometries: Vec<gonio::Photometry>,
+    pub(crate) samplers: Vec<Sampler>,
+    pub(crate) names: Vec<String>,
+}
+
+impl Loaded {
+    /// Reads `files`; the first refusal is the error.
+    pub(crate) fn read(files: &[PathBuf]) -> gonio::Result<Loaded> {
+        let photometries = files
+            .iter()
+            .map(super::read)
+            .collect::<gonio::Result<Vec<_>>>()?;
+        Ok(Loaded {
+            samplers: photometries.iter().map(Sampler::new).collect(),
+            names: files.iter().map(|f| name_of(f)).collect(),
+            photometries,
+        })
+    }
+
+    /// The overlay entries, one per file.
+    pub(crate) fn overlaid(&self) -> Vec<Overlaid<'_>> {
+        self.photometries
+            .iter()
+            .zip(&self.samplers)
+            .zip(&self.names)
+            .map(|((p, s), n)| Overlaid {
+                name: n,
+                photometry: p,
+                sampler: s,
+            })
+            .collect()
+    }
+}
+
 /// Refuses a second `-` among `inputs` before anything is read: stdin is
 /// one stream, read once.
 pub(crate) fn check_one_stdin(inputs: &[PathBuf]) -> anyhow::Result<()> {
@@ -162,20 +199,15 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.files.len() > 1 && args.kind == Kind::Isocandela {
         bail!("--kind isocandela draws one file; give one, or use polar or cartesian");
     }
-    let photometries = args
-        .files
-        .iter()
-        .map(super::read)
-        .collect::<gonio::Result<Vec<_>>>()?;
-    let samplers: Vec<Sampler> = photometries.iter().map(Sampler::new).collect();
-    let names: Vec<String> = args.files.iter().map(|f| name_of(f)).collect();
+    let loaded = Loaded::read(&args.files)?;
+    let (photometries, samplers) = (&loaded.photometries, &loaded.samplers);
     let per_kilolumen = matches!(args.units, IntensityUnit::Cdklm);
     if let [p] = photometries.as_slice() {
         let sampler = &samplers[0];
         let spec = DiagramSpec {
             planes_deg: args.planes,
             per_kilolumen,
-            title: Some(names[0].clone()),
+            title: Some(loaded.names[0].clone()),
         };
         return write_image(&args.output, format, |f| match args.kind {
             Kind::Polar => gonio::plot::polar_diagram(p, sampler, &spec).render(f, &options),
@@ -190,16 +222,7 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         })
         .map(|()| ExitCode::SUCCESS);
     }
-    let files: Vec<Overlaid<'_>> = photometries
-        .iter()
-        .zip(&samplers)
-        .zip(&names)
-        .map(|((p, s), n)| Overlaid {
-            name: n,
-            photometry: p,
-            sampler: s,
-        })
-        .collect();
+    let files = loaded.overlaid();
     let spec = DiagramSpec {
         planes_deg: args.planes,
         per_kilolumen,
