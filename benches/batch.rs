@@ -7,45 +7,20 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
+use gonio::Sampler;
 use gonio::sample::{BakedSampler, DEFAULT_BAKED_SIZE};
-use gonio::synth::{Layout, from_fn};
-use gonio::{Photometry, Sampler};
 use std::hint::black_box;
+
+mod common;
+use common::{range, table};
 
 const N: usize = 4096;
 
-fn range(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| a + (b - a) * k as f64 / (n - 1).max(1) as f64)
-        .collect()
-}
-
-/// A cosⁿ spot with an asymmetric side lobe, I(C, γ) in degrees.
-fn profile(c: f64, g: f64) -> f64 {
-    let (c, g) = (c.to_radians(), g.to_radians());
-    1000.0 * g.cos().max(0.0).powi(6) + 100.0 * (1.0 + c.cos() * g.sin()) + 5.0
-}
-
-fn table(c: Vec<f64>, g: Vec<f64>) -> Photometry {
-    from_fn(&Layout::new(g, c), profile).expect("valid table")
-}
-
-/// xorshift64*: a fixed, dependency-free stream in [−1, 1).
-fn stream(n: usize) -> Vec<f32> {
-    let mut x = 0x2545_F491_4F6C_DD1Du64;
-    (0..n)
-        .map(|_| {
-            x ^= x >> 12;
-            x ^= x << 25;
-            x ^= x >> 27;
-            ((x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0)
-                as f32
-        })
-        .collect()
-}
-
 fn bench(c: &mut Criterion) {
-    let s = stream(3 * N);
+    let s: Vec<f32> = common::stream(3 * N)
+        .into_iter()
+        .map(|v| v as f32)
+        .collect();
     let dirs: Vec<Vec3> = s
         .chunks_exact(3)
         .map(|d| Vec3::new(d[0], d[1], d[2]))

@@ -5,37 +5,19 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
+use gonio::Sampler;
 use gonio::sample::Interpolation;
-use gonio::synth::{Layout, from_fn};
-use gonio::{Photometry, Sampler};
 use std::hint::black_box;
 
-fn range(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| a + (b - a) * k as f64 / (n - 1).max(1) as f64)
-        .collect()
-}
+mod common;
+use common::{range, table};
 
-/// A cosⁿ spot with an asymmetric side lobe, I(C, γ) in degrees.
-fn profile(c: f64, g: f64) -> f64 {
-    let (c, g) = (c.to_radians(), g.to_radians());
-    1000.0 * g.cos().max(0.0).powi(6) + 100.0 * (1.0 + c.cos() * g.sin()) + 5.0
-}
-
-fn table(c: Vec<f64>, g: Vec<f64>) -> Photometry {
-    from_fn(&Layout::new(g, c), profile).expect("valid table")
-}
-
-/// xorshift64*: a fixed, dependency-free stream of directions.
+/// A fixed stream of directions (not normalised), from [`common::stream`].
 fn directions(n: usize) -> Vec<DVec3> {
-    let mut x = 0x2545_F491_4F6C_DD1Du64;
-    let mut next = || {
-        x ^= x >> 12;
-        x ^= x << 25;
-        x ^= x >> 27;
-        (x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    (0..n).map(|_| DVec3::new(next(), next(), next())).collect()
+    common::stream(3 * n)
+        .chunks_exact(3)
+        .map(|d| DVec3::new(d[0], d[1], d[2]))
+        .collect()
 }
 
 fn bench(c: &mut Criterion) {
