@@ -118,15 +118,20 @@ const fn atan_taylor_table() -> [[f64; 8]; ATAN_STEPS + 1] {
 /// an integer held in the low mantissa bits (in the default rounding mode).
 pub(crate) const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
 
-/// atan r for 0 ≤ r ≤ 1 (NaN gives NaN): the Taylor polynomial about the
-/// nearest table node, by Estrin's scheme (short dependency chains).
+/// The row of [`ATAN_TAYLOR`] whose node is nearest to r, for 0 ≤ r ≤ 1.
 #[inline(always)]
-fn atan_unit(r: f64) -> f64 {
+fn atan_row(r: f64) -> &'static [f64; 8] {
     // The nearest node by the rounding of the addition (a float → integer
     // `as` would saturate, in about fifteen instructions); r ≤ 1 gives
     // k ≤ 64, and NaN some k whose row then gives NaN.
     let k = ((r * ATAN_STEPS as f64 + ROUND_MAGIC).to_bits() as usize & 127).min(ATAN_STEPS);
-    let t = &ATAN_TAYLOR.0[k];
+    &ATAN_TAYLOR.0[k]
+}
+
+/// The Taylor polynomial of row `t` at r, by Estrin's scheme (short
+/// dependency chains).
+#[inline(always)]
+fn atan_poly(t: &[f64; 8], r: f64) -> f64 {
     let h = r - t[7];
     let h2 = h * h;
     let h4 = h2 * h2;
@@ -134,6 +139,29 @@ fn atan_unit(r: f64) -> f64 {
     let p23 = t[2] + h * t[3];
     let p46 = (t[4] + h * t[5]) + h2 * t[6];
     (p01 + h2 * p23) + h4 * p46
+}
+
+/// atan r for 0 ≤ r ≤ 1 (NaN gives NaN): the Taylor polynomial about the
+/// nearest table node.
+#[inline(always)]
+fn atan_unit(r: f64) -> f64 {
+    atan_poly(atan_row(r), r)
+}
+
+/// [`atan_unit`] of every lane (the same bits), in two passes: the table
+/// rows, copied lane by lane into coefficient columns, then the
+/// polynomials, in straight-line arithmetic that runs the lanes side by side
+/// in vector registers.
+#[inline(always)]
+fn atan_unit_lanes<const L: usize>(r: &[f64; L]) -> [f64; L] {
+    let mut columns = [[0.0; L]; 8];
+    for k in 0..L {
+        let row = atan_row(r[k]);
+        for (column, &c) in columns.iter_mut().zip(row) {
+            column[k] = c;
+        }
+    }
+    std::array::from_fn(|k| atan_poly(&std::array::from_fn(|n| columns[n][k]), r[k]))
 }
 
 /// The offset and sign bit that turn atan(min/max) into the angle of the
@@ -238,6 +266,16 @@ pub(crate) fn polar_finish(r: f64, q: u64) -> f64 {
     OCTANT_OFFSET[q] + f64::from_bits(a.to_bits() ^ OCTANT_NEGATE[q])
 }
 
+/// [`polar_finish`] of every lane (the same bits).
+#[inline(always)]
+pub(crate) fn polar_finish_lanes<const L: usize>(r: &[f64; L], q: &[u64; L]) -> [f64; L] {
+    let a = atan_unit_lanes(r);
+    std::array::from_fn(|k| {
+        let q = (q[k] & 3) as usize;
+        OCTANT_OFFSET[q] + f64::from_bits(a[k].to_bits() ^ OCTANT_NEGATE[q])
+    })
+}
+
 /// The offsets and sign bits of [`azimuth`], by quadrant code
 /// (|y| > |x|) + 2·(x < 0) + 4·(y < 0): below the x axis the angle is
 /// 2π − (offset ± atan).
@@ -280,6 +318,16 @@ pub(crate) fn azimuth_finish(r: f64, q: u64) -> f64 {
     let a = atan_unit(r);
     let q = (q & 7) as usize;
     AZIMUTH_OFFSET[q] + f64::from_bits(a.to_bits() ^ AZIMUTH_NEGATE[q])
+}
+
+/// [`azimuth_finish`] of every lane (the same bits).
+#[inline(always)]
+pub(crate) fn azimuth_finish_lanes<const L: usize>(r: &[f64; L], q: &[u64; L]) -> [f64; L] {
+    let a = atan_unit_lanes(r);
+    std::array::from_fn(|k| {
+        let q = (q[k] & 7) as usize;
+        AZIMUTH_OFFSET[q] + f64::from_bits(a[k].to_bits() ^ AZIMUTH_NEGATE[q])
+    })
 }
 
 /// An angle reduced into [0, 2π) (an input of −0 or one rounding to 2π gives 0).

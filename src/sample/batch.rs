@@ -21,10 +21,13 @@
 //! [`Error::Argument`] and nothing is written.
 
 use glam::{DVec3, Vec3};
+use multiversion::multiversion;
 
 use super::{BakedSampler, Frame, Interpolation, Sampler};
 use crate::error::{Error, Result};
-use crate::geometry::{azimuth_finish, azimuth_ratio, normal_or_above, polar_finish, polar_ratio};
+use crate::geometry::{
+    azimuth_finish_lanes, azimuth_ratio, normal_or_above, polar_finish_lanes, polar_ratio,
+};
 
 /// Directions per block of the exact batch loops (type C, bilinear).
 const EXACT_LANES: usize = 8;
@@ -64,7 +67,7 @@ impl Sampler {
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
     pub fn intensity_batch(&self, dirs: &[Vec3], out: &mut [f32]) -> Result<()> {
         check_lengths(out.len(), &[dirs.len()])?;
-        self.run(dirs.iter().map(|d| d.as_dvec3()), out, |v| v as f32);
+        exact_aos(self, dirs, out);
         Ok(())
     }
 
@@ -82,12 +85,7 @@ impl Sampler {
         out: &mut [f32],
     ) -> Result<()> {
         check_lengths(out.len(), &[xs.len(), ys.len(), zs.len()])?;
-        let dirs = xs
-            .iter()
-            .zip(ys)
-            .zip(zs)
-            .map(|((&x, &y), &z)| DVec3::new(f64::from(x), f64::from(y), f64::from(z)));
-        self.run(dirs, out, |v| v as f32);
+        exact_soa(self, xs, ys, zs, out);
         Ok(())
     }
 
@@ -98,7 +96,7 @@ impl Sampler {
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
     pub fn intensity_batch_f64(&self, dirs: &[DVec3], out: &mut [f64]) -> Result<()> {
         check_lengths(out.len(), &[dirs.len()])?;
-        self.run(dirs.iter().copied(), out, |v| v);
+        exact_f64(self, dirs, out);
         Ok(())
     }
 
@@ -177,6 +175,7 @@ impl Sampler {
             }
             return;
         }
+        // Pass 1: the octant ratios and codes (arithmetic only).
         let mut rg = [0.0; EXACT_LANES];
         let mut qg = [0u64; EXACT_LANES];
         let mut rc = [0.0; EXACT_LANES];
@@ -188,14 +187,72 @@ impl Sampler {
                 (rc[k], qc[k]) = azimuth_ratio(d.y, d.x);
             }
         }
+        // Pass 2: the arctangents (a table row per lane, then arithmetic).
+        let b = polar_finish_lanes(&rg, &qg);
+        let a = if frame == Frame::C {
+            azimuth_finish_lanes(&rc, &qc)
+        } else {
+            [0.0; EXACT_LANES]
+        };
+        // Pass 3: cells and fractions, γ range test (as `lookup_in`).
+        let mut inside = [false; EXACT_LANES];
+        let mut j = [0u32; EXACT_LANES];
+        let mut tb = [0.0; EXACT_LANES];
+        let mut i = [0u32; EXACT_LANES];
+        let mut ta = [0.0; EXACT_LANES];
         for k in 0..EXACT_LANES {
-            let b = polar_finish(rg[k], qg[k]);
-            let a = if frame == Frame::C {
-                azimuth_finish(rc[k], qc[k])
+            inside[k] = self.b.accepts(b[k]);
+        }
+        self.b.locate_lanes(&b, &mut j, &mut tb);
+        if frame == Frame::C {
+            self.a.locate_lanes(&a, &mut i, &mut ta);
+        }
+        // Pass 4: the corners (a gather per lane), then the blend.
+        let nb = self.b.len();
+        let mut v = [[0.0; EXACT_LANES]; 4];
+        for k in 0..EXACT_LANES {
+            let r0 = i[k] as usize * nb + j[k] as usize;
+            if frame == Frame::C {
+                // The four corners lie in one slice: one bounds check, not four.
+                let t = &self.values[r0..r0 + nb + 2];
+                (v[0][k], v[1][k], v[2][k], v[3][k]) = (t[0], t[1], t[nb], t[nb + 1]);
             } else {
-                0.0
+                let t = &self.values[r0..r0 + 2];
+                (v[0][k], v[1][k]) = (t[0], t[1]);
+            }
+        }
+        for k in 0..EXACT_LANES {
+            let c0 = (1.0 - tb[k]) * v[0][k] + tb[k] * v[1][k];
+            let value = if frame == Frame::C {
+                let c1 = (1.0 - tb[k]) * v[2][k] + tb[k] * v[3][k];
+                (1.0 - ta[k]) * c0 + ta[k] * c1
+            } else {
+                c0
             };
-            out[k] = store(self.lookup_in(frame, Interpolation::Bilinear, a, b));
+            out[k] = store(if inside[k] { value } else { 0.0 });
+        }
+    }
+}
+
+impl super::Axis {
+    /// [`Axis::locate_in`](super::Axis) for every lane: on an evenly spaced
+    /// axis in straight-line arithmetic, otherwise by search lane by lane.
+    #[inline(always)]
+    fn locate_lanes(
+        &self,
+        x: &[f64; EXACT_LANES],
+        cell: &mut [u32; EXACT_LANES],
+        t: &mut [f64; EXACT_LANES],
+    ) {
+        if self.uniform() {
+            for k in 0..EXACT_LANES {
+                (cell[k], t[k]) = self.locate_uniform(x[k]);
+            }
+        } else {
+            for k in 0..EXACT_LANES {
+                let (c, f) = self.locate_in(x[k]);
+                (cell[k], t[k]) = (c as u32, f);
+            }
         }
     }
 }
@@ -208,6 +265,13 @@ impl BakedSampler {
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
     pub fn intensity_batch(&self, dirs: &[Vec3], out: &mut [f32]) -> Result<()> {
         check_lengths(out.len(), &[dirs.len()])?;
+        baked_aos(self, dirs, out);
+        Ok(())
+    }
+
+    /// The loop of [`intensity_batch`](Self::intensity_batch).
+    #[inline(always)]
+    fn run_aos(&self, dirs: &[Vec3], out: &mut [f32]) {
         let mut blocks = dirs.chunks_exact(BAKED_LANES);
         let mut outs = out.chunks_exact_mut(BAKED_LANES);
         for (d, o) in (&mut blocks).zip(&mut outs) {
@@ -221,7 +285,6 @@ impl BakedSampler {
         for (o, &d) in outs.into_remainder().iter_mut().zip(blocks.remainder()) {
             *o = self.intensity_f32(d);
         }
-        Ok(())
     }
 
     /// [`intensity_batch`](Self::intensity_batch) with the directions as
@@ -237,6 +300,13 @@ impl BakedSampler {
         out: &mut [f32],
     ) -> Result<()> {
         check_lengths(out.len(), &[xs.len(), ys.len(), zs.len()])?;
+        baked_soa(self, xs, ys, zs, out);
+        Ok(())
+    }
+
+    /// The loop of [`intensity_batch_soa`](Self::intensity_batch_soa).
+    #[inline(always)]
+    fn run_soa(&self, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
         let (mut bx, mut by, mut bz) = (
             xs.chunks_exact(BAKED_LANES),
             ys.chunks_exact(BAKED_LANES),
@@ -255,7 +325,6 @@ impl BakedSampler {
         for (o, ((&x, &y), &z)) in outs.into_remainder().iter_mut().zip(rest) {
             *o = self.intensity_f32(Vec3::new(x, y, z));
         }
-        Ok(())
     }
 
     /// [`intensity_f32`](Self::intensity_f32) for one block of directions
@@ -316,6 +385,40 @@ impl BakedSampler {
         }
         Ok(())
     }
+}
+
+// The batch loops, each compiled for baseline x86-64 and for AVX2 (four f64
+// or eight f32 lanes per instruction instead of two or four), chosen at run
+// time on the first call. The code is the same, so are the values.
+
+#[multiversion(targets("x86_64+avx2"))]
+fn exact_aos(s: &Sampler, dirs: &[Vec3], out: &mut [f32]) {
+    s.run(dirs.iter().map(|d| d.as_dvec3()), out, |v| v as f32);
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn exact_soa(s: &Sampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
+    let dirs = xs
+        .iter()
+        .zip(ys)
+        .zip(zs)
+        .map(|((&x, &y), &z)| DVec3::new(f64::from(x), f64::from(y), f64::from(z)));
+    s.run(dirs, out, |v| v as f32);
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn exact_f64(s: &Sampler, dirs: &[DVec3], out: &mut [f64]) {
+    s.run(dirs.iter().copied(), out, |v| v);
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn baked_aos(b: &BakedSampler, dirs: &[Vec3], out: &mut [f32]) {
+    b.run_aos(dirs, out);
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn baked_soa(b: &BakedSampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
+    b.run_soa(xs, ys, zs, out);
 }
 
 #[cfg(test)]

@@ -299,7 +299,7 @@ impl Axis {
     /// axis (beyond [`EDGE_EPS_RAD`]) or for NaN.
     #[inline(always)]
     pub(crate) fn locate(&self, x: f64) -> Option<(usize, f64)> {
-        if !(x >= self.lo_slack && x <= self.hi_slack) {
+        if !self.accepts(x) {
             return None;
         }
         Some(self.locate_in(x))
@@ -309,24 +309,9 @@ impl Axis {
     /// and anything else (NaN included) is clamped onto it.
     #[inline(always)]
     fn locate_in(&self, x: f64) -> (usize, f64) {
-        if self.inv_step > 0.0 {
-            // f in [0, n − 1], by `if` rather than `clamp`/`min`/`max`, which
-            // would test for NaN again (and `clamp` its bounds).
-            let f = (x - self.lo) * self.inv_step;
-            let f = if f > 0.0 { f } else { 0.0 };
-            let f = if f < self.last_cell {
-                f
-            } else {
-                self.last_cell
-            };
-            // The cell by rounding f − ½ to an integer in the addition of
-            // ROUND_MAGIC (an `as` conversion would saturate, in several
-            // more instructions): ⌊f⌋, or f − 1 when f is an integer and
-            // the tie rounds down, which is the same point as the end of
-            // the cell before. The far end is the end of the last cell.
-            let r = (f - 0.5) + ROUND_MAGIC;
-            let i = (r.to_bits() as u32).min(self.last_index);
-            (i as usize, f - f64::from(i))
+        if self.uniform() {
+            let (i, t) = self.locate_uniform(x);
+            (i as usize, t)
         } else {
             let x = if x > self.lo { x } else { self.lo };
             let x = if x < self.hi { x } else { self.hi };
@@ -335,6 +320,43 @@ impl Axis {
             let (x0, x1) = (self.nodes[i], self.nodes[i + 1]);
             (i, ((x - x0) / (x1 - x0)).clamp(0.0, 1.0))
         }
+    }
+
+    /// Whether the nodes are evenly spaced (then [`Axis::locate_uniform`] applies).
+    #[inline(always)]
+    pub(crate) fn uniform(&self) -> bool {
+        self.inv_step > 0.0
+    }
+
+    /// [`Axis::locate_in`] on an evenly spaced axis, in arithmetic only (no
+    /// branch, no table), so that a batch can run it for several values side
+    /// by side: the cell and the fraction across it.
+    #[inline(always)]
+    pub(crate) fn locate_uniform(&self, x: f64) -> (u32, f64) {
+        // f in [0, n − 1], by `if` rather than `clamp`/`min`/`max`, which
+        // would test for NaN again (and `clamp` its bounds).
+        let f = (x - self.lo) * self.inv_step;
+        let f = if f > 0.0 { f } else { 0.0 };
+        let f = if f < self.last_cell {
+            f
+        } else {
+            self.last_cell
+        };
+        // The cell by rounding f − ½ to an integer in the addition of
+        // ROUND_MAGIC (an `as` conversion would saturate, in several more
+        // instructions): ⌊f⌋, or f − 1 when f is an integer and the tie
+        // rounds down, which is the same point as the end of the cell
+        // before. The far end is the end of the last cell.
+        let r = (f - 0.5) + ROUND_MAGIC;
+        let i = (r.to_bits() as u32).min(self.last_index);
+        (i, f - f64::from(i))
+    }
+
+    /// Whether [`Axis::locate`] accepts `x` (false for NaN).
+    #[inline(always)]
+    pub(crate) fn accepts(&self, x: f64) -> bool {
+        // `&`, not `&&`: both comparisons, no branch.
+        (x >= self.lo_slack) & (x <= self.hi_slack)
     }
 
     /// Node `k` for `k` in −1..=n, wrapping on periodic axes; `None` past an end.
