@@ -54,6 +54,7 @@
 //! [`illuminance_on_plane_into_f32`] is the `f32` path for renderers.
 
 use glam::DVec3;
+use multiversion::multiversion;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 #[cfg(feature = "serde")]
@@ -224,6 +225,7 @@ const BATCH_POINTS: usize = 256;
 /// ([`IntensityDistribution::intensity_into`]). The same terms, summed in the
 /// same order, as [`illuminance_at`], so the same values. Returns the number of points with
 /// a luminaire too close.
+#[multiversion(targets("x86_64+avx2"))]
 fn sum_chunk<D: IntensityDistribution>(
     prepared: &[Prepared<'_, D>],
     point: impl Fn(usize) -> DVec3,
@@ -231,7 +233,10 @@ fn sum_chunk<D: IntensityDistribution>(
     out: &mut [f64],
 ) -> usize {
     let mut close = 0;
-    let mut dirs = [DVec3::ZERO; BATCH_POINTS];
+    // The local directions, coordinate by coordinate.
+    let mut lx = [0.0; BATCH_POINTS];
+    let mut ly = [0.0; BATCH_POINTS];
+    let mut lz = [0.0; BATCH_POINTS];
     let mut intensity = [0.0; BATCH_POINTS];
     let mut facing = [0.0; BATCH_POINTS];
     let mut inv_r3 = [0.0; BATCH_POINTS];
@@ -243,33 +248,40 @@ fn sum_chunk<D: IntensityDistribution>(
         too_close[..n].fill(false);
         for p in prepared {
             let origin = p.pose.position();
+            // Straight-line code with selects (no branch), so that the
+            // points run side by side in vector registers: every value is
+            // computed, and for points too close or not facing the facing
+            // and weight are zero (so their term is dropped below) and the
+            // direction is the nadir (a unit vector keeps the sampler's
+            // block of directions on its vector path).
             for k in 0..n {
                 let d = point(start + k) - origin;
                 let r2 = d.length_squared();
-                // Too close, or not facing: no lookup (a zero direction is 0).
-                let (dir, f, w) = if r2.is_nan() || r2 < MIN_DISTANCE_METRES * MIN_DISTANCE_METRES {
-                    too_close[k] = true;
-                    (DVec3::ZERO, 0.0, 0.0)
-                } else {
-                    let f = -normal.dot(d);
-                    if f.is_nan() || f <= 0.0 {
-                        (DVec3::ZERO, 0.0, 0.0)
-                    } else {
-                        let inv_r = r2.sqrt().recip();
-                        (p.pose.to_local(d * inv_r), f, inv_r * inv_r * inv_r)
-                    }
-                };
-                dirs[k] = dir;
-                facing[k] = f;
-                inv_r3[k] = w;
+                // NaN counts as too close (`|`, not `||`: no branch).
+                let near = r2.is_nan() | (r2 < MIN_DISTANCE_METRES * MIN_DISTANCE_METRES);
+                let f = -normal.dot(d);
+                // A NaN facing is not facing.
+                let lit = !near & (f > 0.0);
+                let inv_r = r2.sqrt().recip();
+                let dir = p.pose.to_local(d * inv_r);
+                too_close[k] |= near;
+                lx[k] = if lit { dir.x } else { 0.0 };
+                ly[k] = if lit { dir.y } else { 0.0 };
+                lz[k] = if lit { dir.z } else { -1.0 };
+                facing[k] = if lit { f } else { 0.0 };
+                inv_r3[k] = if lit { inv_r * inv_r * inv_r } else { 0.0 };
             }
             p.distribution
-                .intensity_into(&dirs[..n], &mut intensity[..n]);
+                .intensity_into_soa(&lx[..n], &ly[..n], &lz[..n], &mut intensity[..n]);
             for k in 0..n {
                 let i = intensity[k];
-                if i.is_finite() && i > 0.0 && facing[k] > 0.0 {
-                    out[k] += i * facing[k] * inv_r3[k] * p.scale;
-                }
+                let term = i * facing[k] * inv_r3[k] * p.scale;
+                // Adding 0 leaves the sum (never −0) as it is.
+                out[k] += if i.is_finite() & (i > 0.0) & (facing[k] > 0.0) {
+                    term
+                } else {
+                    0.0
+                };
             }
         }
         close += too_close[..n].iter().filter(|&&t| t).count();
@@ -791,6 +803,44 @@ mod tests {
                 let e = illuminance_at(&lum, DVec3::new(0.0, 0.0, 1.0) + offset, normal);
                 prop_assert!(e.lux.is_finite() && e.lux >= 0.0, "{e:?}");
                 prop_assert_eq!(e.too_close == 1, offset.length() < MIN_DISTANCE_METRES);
+            }
+
+            /// The batched point lists (luminaire by luminaire through the
+            /// sampler's batch lookup, points in vector lanes) give what
+            /// [`illuminance_at`] gives point by point, bit for bit and with
+            /// the same too-close count: points behind the surface, beside
+            /// a luminaire and on every side of a turned and tilted table.
+            #[test]
+            fn batched_points_equal_point_by_point(
+                poses in prop::collection::vec((v3(3.0), -360.0..360.0f64, -180.0..180.0f64), 1..4),
+                points in prop::collection::vec(v3(4.0), 1..300),
+                normal in v3(1.0), near in 0usize..4,
+            ) {
+                let layout = crate::synth::Layout::uniform(
+                    7.5, crate::synth::HorizontalRange::FullOpen, 15.0,
+                ).unwrap();
+                let p = crate::synth::from_fn(&layout, |c, g| {
+                    100.0 + 50.0 * c.to_radians().cos() + g
+                }).unwrap();
+                let sampler = std::sync::Arc::new(crate::Sampler::new(&p));
+                let lum: Vec<_> = poses
+                    .iter()
+                    .map(|&(pos, rot, tilt)| Luminaire::new(sampler.clone(), Pose::new(pos, rot, tilt)))
+                    .collect();
+                // Some points within a millimetre of the first luminaire.
+                let mut points = points;
+                for k in 0..near.min(points.len()) {
+                    points[k] = lum[0].pose.position() + DVec3::splat(1e-4 * k as f64);
+                }
+                let mut out = vec![0.0; points.len()];
+                let close = illuminance_at_points_into(&lum, &points, normal, &mut out).unwrap();
+                let mut want_close = 0;
+                for (k, &q) in points.iter().enumerate() {
+                    let e = illuminance_at(&lum, q, normal);
+                    want_close += usize::from(e.too_close > 0);
+                    prop_assert_eq!(out[k].to_bits(), e.lux.to_bits(), "point {} at {}", k, q);
+                }
+                prop_assert_eq!(close, want_close);
             }
 
             #[test]

@@ -24,6 +24,17 @@ pub trait IntensityDistribution: Send + Sync {
             *o = self.intensity(d);
         }
     }
+
+    /// [`intensity_into`](Self::intensity_into) with the directions as three
+    /// coordinate slices, `(x[k], y[k], z[k])`, which the grids fill in
+    /// vector registers (`out.len()` values; every slice at least that
+    /// long). By default one call per direction; the exact sampler runs its
+    /// batch lookup.
+    fn intensity_into_soa(&self, x: &[f64], y: &[f64], z: &[f64], out: &mut [f64]) {
+        for (((o, &x), &y), &z) in out.iter_mut().zip(x).zip(y).zip(z) {
+            *o = self.intensity(DVec3::new(x, y, z));
+        }
+    }
 }
 
 impl<F> IntensityDistribution for F
@@ -46,6 +57,11 @@ impl<T: IntensityDistribution + ?Sized> IntensityDistribution for Arc<T> {
     fn intensity_into(&self, dirs: &[DVec3], out: &mut [f64]) {
         (**self).intensity_into(dirs, out);
     }
+
+    #[inline]
+    fn intensity_into_soa(&self, x: &[f64], y: &[f64], z: &[f64], out: &mut [f64]) {
+        (**self).intensity_into_soa(x, y, z, out);
+    }
 }
 
 /// The sampler of a photometric file is the distribution renderers and tools
@@ -61,6 +77,12 @@ impl IntensityDistribution for super::Sampler {
         let n = dirs.len().min(out.len());
         // The lengths agree by construction, so this cannot refuse.
         let _ = super::Sampler::intensity_batch_f64(self, &dirs[..n], &mut out[..n]);
+    }
+
+    #[inline]
+    fn intensity_into_soa(&self, x: &[f64], y: &[f64], z: &[f64], out: &mut [f64]) {
+        let n = x.len().min(y.len()).min(z.len()).min(out.len());
+        super::batch::exact_soa_f64(self, &x[..n], &y[..n], &z[..n], &mut out[..n]);
     }
 }
 
