@@ -174,11 +174,9 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         if ty == PhotometricType::C {
             let first = start.saturating_sub(1);
             let last = (start + len).min(nv - 1);
-            for k in first..=last {
-                // γ outside 0–180 is not a direction: clamping makes its
-                // intervals weigh 0 instead of negative.
-                cosines[k + 1 - start] = cos_deg(v[k].clamp(0.0, 180.0));
-            }
+            // γ outside 0–180 is not a direction: clamping makes its
+            // intervals weigh 0 instead of negative.
+            cos_deg_clamped_into(&v[first..=last], &mut cosines[first + 1 - start..]);
         }
         let cos_at = |k: usize| cosines[k + 1 - start];
         // The index range of non-zero weights per band, so that narrow zones
@@ -385,6 +383,29 @@ fn cos_deg(gamma: f64) -> f64 {
     match COS_TABLE.get(k as usize) {
         Some(&(g, c)) if g == gamma => c,
         _ => cos_deg_0_180(gamma),
+    }
+}
+
+/// [`cos_deg`] of every angle clamped into [0, 180], into `out` (the same
+/// bits): the table entries first, in one pass without a branch (a
+/// vectorisable loop of loads, compares and selects), then, only if some
+/// angle is not a tenth of a degree, the polynomial for those.
+fn cos_deg_clamped_into(angles: &[f64], out: &mut [f64]) {
+    let mut all_hit = true;
+    for (o, &g) in out.iter_mut().zip(angles) {
+        let g = g.clamp(0.0, 180.0);
+        // As in `cos_deg`; an index past the table (NaN) reads its last
+        // entry, which then misses.
+        let k = (g * COS_TABLE_STEPS as f64 + crate::geometry::ROUND_MAGIC).to_bits() as u32;
+        let (tg, tc) = COS_TABLE[(k as usize).min(COS_TABLE.len() - 1)];
+        let hit = tg == g;
+        all_hit &= hit;
+        *o = tc;
+    }
+    if !all_hit {
+        for (o, &g) in out.iter_mut().zip(angles) {
+            *o = cos_deg(g.clamp(0.0, 180.0));
+        }
     }
 }
 
