@@ -10,14 +10,18 @@
 //!
 //! Method: plain Rust on stable, no explicit SIMD. The baked batch and the
 //! exact batch of type C tables in bilinear mode run blocks of 8 directions
-//! in passes: first the arithmetic of every lane (octahedral coordinates and
-//! cells; the octant ratios, square roots and divisions of the arctangents)
-//! in straight-line code, which the compiler packs into SSE2 vector
-//! instructions (checked with `objdump`), then per lane what baseline x86-64
-//! cannot vectorise, the table-driven arctangent and the cell fetch (gathers
-//! from data-dependent rows). Each lane runs the scalar path's operations, so
-//! the values are the same bits. Other frames and smooth mode take one
-//! direction at a time. No call allocates. A length mismatch is an
+//! in passes over all lanes, each straight-line code that the compiler packs
+//! into vector instructions (checked with `objdump`): the octahedral
+//! coordinates and cells, or the octant ratios, square roots and divisions;
+//! the arctangents, whose table rows are copied lane by lane into
+//! coefficient columns before the polynomials run over them; the cells and
+//! fractions; the corner reads (per lane: gathers from data-dependent rows)
+//! and the blend. Each lane runs the scalar path's operations, so the values
+//! are the same bits. Every entry point is compiled for baseline x86-64 and
+//! for AVX2, and the `multiversion` crate picks one on the first call; Rust
+//! never fuses a multiply and an add by itself, so both give the same bits.
+//! Other frames and smooth mode take one direction at a time. No call
+//! allocates. A length mismatch is an
 //! [`Error::Argument`] and nothing is written.
 
 use glam::{DVec3, Vec3};
