@@ -154,7 +154,13 @@ impl<'a> Reader<'a> {
                 .push(Warning::at(number, WarningCode::SpacesInNumber, warning));
             parse_number(&joined)
         } else {
-            parse_number(text)
+            // The word-at-a-time scanner on the input from here on (a short
+            // line alone is too short for it), when it reads exactly the
+            // line's number; otherwise the general parser on the text.
+            match crate::format::lex::decimal_prefix(&line.rest[start..]) {
+                Some((value, len)) if len == text.len() => Ok(value),
+                _ => parse_number(text),
+            }
         };
         parsed
             .map(|v| (v, number))
@@ -565,14 +571,17 @@ fn read_angles(
 ) -> Result<Vec<f64>, ParseError> {
     let mut angles: Vec<f64> = Vec::with_capacity(n);
     for _ in 0..n {
-        let token = tokens.next_token().ok_or_else(|| {
+        let (number, line, column) = tokens.next_plain_number_at().ok_or_else(|| {
             error(
                 tokens.line(),
                 0,
                 ParseErrorKind::UnexpectedEof { expected: what },
             )
         })?;
-        let value = number_token(token, what)?;
+        let value = match number {
+            Ok(v) => v,
+            Err(token) => number_token(token, what)?,
+        };
         if !(range.0 - crate::model::ANGLE_TOLERANCE_DEG
             ..=range.1 + crate::model::ANGLE_TOLERANCE_DEG)
             .contains(&value)
@@ -586,7 +595,7 @@ fn read_angles(
                 },
                 found: value.to_string(),
             };
-            return Err(error(token.line, token.column, kind));
+            return Err(error(line, column, kind));
         }
         if let Some(&previous) = angles.last() {
             if value <= previous {
@@ -595,7 +604,7 @@ fn read_angles(
                     previous,
                     value,
                 };
-                return Err(error(token.line, token.column, kind));
+                return Err(error(line, column, kind));
             }
         }
         angles.push(value);

@@ -33,6 +33,10 @@ pub(super) struct Line<'a> {
     pub(super) number: u32,
     /// Content without the line terminator (and without trailing CRs).
     pub(super) text: &'a [u8],
+    /// The input from the start of this line to its end: `text` and what
+    /// follows, so that a number scanner may read a word at a time past
+    /// the end of a short line.
+    pub(super) rest: &'a [u8],
 }
 
 /// A cursor over the lines of a file.
@@ -81,6 +85,7 @@ impl<'a> Lines<'a> {
         let line = Line {
             number: self.line,
             text,
+            rest,
         };
         self.pos += advance;
         self.line = self.line.saturating_add(1);
@@ -200,20 +205,33 @@ impl<'a> Tokens<'a> {
     /// the token for [`parse_number`] and error reporting. `None` at the end.
     #[inline]
     pub(super) fn next_plain_number(&mut self) -> Option<Result<f64, Token<'a>>> {
+        self.next_plain_number_at().map(|(number, _, _)| number)
+    }
+
+    /// [`next_plain_number`](Self::next_plain_number) with the 1-based line
+    /// and column where the token starts, for errors about its value.
+    #[inline]
+    pub(super) fn next_plain_number_at(&mut self) -> Option<(Result<f64, Token<'a>>, u32, u32)> {
         if !self.skip_space() {
             return None;
         }
+        let (line, column) = (
+            self.line,
+            u32::try_from(self.pos - self.line_start + 1).unwrap_or(u32::MAX),
+        );
         // Tokenized and converted in one pass by the shared plain-decimal
-        // scanner; a comma does not end an EULUMDAT number (it may be a
-        // decimal comma), so only a blank or the end does.
+        // scanner (which reads the rest of the input a word at a time, so
+        // short tokens take its fast path too); a comma does not end an
+        // EULUMDAT number (it may be a decimal comma), so only a blank or
+        // the end does.
         let rest = &self.bytes[self.pos..];
         if let Some((value, len)) = crate::format::lex::decimal_prefix(rest) {
             if rest.get(len).is_none_or(|&b| is_space(b)) {
                 self.pos += len;
-                return Some(Ok(value));
+                return Some((Ok(value), line, column));
             }
         }
-        Some(Err(self.take_token()))
+        Some((Err(self.take_token()), line, column))
     }
 }
 
