@@ -72,7 +72,12 @@ fn plain_decimal(bytes: &[u8]) -> (Option<f64>, usize) {
     }
     let frac_digits = dot.map_or(0, |d| i - d - 1);
     if any_digit && n_digits <= 15 && frac_digits < POW10.len() {
-        let value = mantissa as f64 / POW10[frac_digits];
+        // An integer needs no division (by 1: the same value).
+        let value = if frac_digits == 0 {
+            mantissa as f64
+        } else {
+            mantissa as f64 / POW10[frac_digits]
+        };
         (Some(if negative { -value } else { value }), i)
     } else {
         (None, i)
@@ -183,7 +188,12 @@ fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
     if int_digits + frac_digits == 0 {
         return None;
     }
-    let value = mantissa as f64 / POW10[frac_digits];
+    // An integer needs no division (by 1: the same value).
+    let value = if frac_digits == 0 {
+        mantissa as f64
+    } else {
+        mantissa as f64 / POW10[frac_digits]
+    };
     Some((if negative { -value } else { value }, end))
 }
 

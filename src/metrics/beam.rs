@@ -86,6 +86,12 @@ pub struct BeamAngles {
 #[must_use]
 pub fn beam_angles(p: &Photometry) -> Option<BeamAngles> {
     let (a, b) = match p.photometric_type() {
+        // A rotational table's planes are all the stored one: the same
+        // profile twice.
+        PhotometricType::C if p.symmetry() == Symmetry::Rotational => {
+            let a = type_c_plane(p, 0.0, 180.0)?;
+            (a, a)
+        }
         PhotometricType::C => (type_c_plane(p, 0.0, 180.0)?, type_c_plane(p, 90.0, 270.0)?),
         PhotometricType::B | PhotometricType::A => {
             (lateral_zero_plane(p)?, vertical_zero_plane(p)?)
@@ -217,15 +223,13 @@ fn type_c_plane(p: &Photometry, c_pos: f64, c_neg: f64) -> Option<PlaneAngles> {
         (a + t * (b - a)) * scale
     };
     let (pos, neg) = (c_plane(p, c_pos), c_plane(p, c_neg));
-    angles_in_plane(2 * nv, |i| {
-        if i < nv {
-            let k = nv - 1 - i;
-            (-v[k], value(neg, k))
-        } else {
-            let k = i - nv;
-            (v[k], value(pos, k))
-        }
-    })
+    // The profile once (the search reads most samples several times).
+    let profile: Vec<(f64, f64)> = (0..nv)
+        .rev()
+        .map(|k| (-v[k], value(neg, k)))
+        .chain((0..nv).map(|k| (v[k], value(pos, k))))
+        .collect();
+    angles_in_plane(profile.len(), |i| profile[i])
 }
 
 /// A profile along `axis`, mirrored to negative angles when it starts at 0.
