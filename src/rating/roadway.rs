@@ -343,11 +343,19 @@ pub fn roadway_class_of(s: &Sampler, street_side_c_deg: f64) -> Result<Option<Ro
             across_crossings(s, road, half, sign * end, &mut trace);
         }
     }
-    trace.sort_by(|p, q| {
-        let key = |g: &GroundPoint| (g.across_mh.atan2(g.along_mh), g.along_mh.hypot(g.across_mh));
-        let (a, b) = (key(p), key(q));
-        a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1))
-    });
+    // By angle, then distance: the keys once per point rather than twice per
+    // comparison (the same stable sort on the same keys, so the same order).
+    let mut keyed: Vec<((f64, f64), GroundPoint)> = trace
+        .into_iter()
+        .map(|g| {
+            (
+                (g.across_mh.atan2(g.along_mh), g.along_mh.hypot(g.across_mh)),
+                g,
+            )
+        })
+        .collect();
+    keyed.sort_by(|(a, _), (b, _)| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let trace: Vec<GroundPoint> = keyed.into_iter().map(|(_, g)| g).collect();
 
     let slack = 1e-9;
     let reach_point = trace
@@ -527,10 +535,18 @@ fn across_crossings(s: &Sampler, road: Road, half: f64, along: f64, trace: &mut 
         })
     };
     let inside = |y: f64| s.intensity(at(y)) >= half;
-    let mut prev = inside(-far);
-    for k in 1..=n {
+    // The scan's points in one batch lookup (the same values as one by
+    // one); the bisections look up their own.
+    let dirs: Vec<DVec3> = (0..=n)
+        .map(|k| at(-far + k as f64 * ACROSS_STEP_MH))
+        .collect();
+    let mut candela = vec![0.0; dirs.len()];
+    // The lengths agree by construction, so this cannot refuse.
+    let _ = s.intensity_batch_f64(&dirs, &mut candela);
+    let mut prev = candela[0] >= half;
+    for (k, &cd) in candela.iter().enumerate().skip(1) {
         let y1 = -far + k as f64 * ACROSS_STEP_MH;
-        let now = inside(y1);
+        let now = cd >= half;
         if now != prev {
             let y = bisect(&inside, y1 - ACROSS_STEP_MH, y1, prev);
             trace.push(GroundPoint {
@@ -549,23 +565,57 @@ fn roundness_of(rho: &[f64]) -> f64 {
     if hi > 0.0 { lo / hi } else { 0.0 }
 }
 
+/// The smallest and largest of `r[k]·w[k]` (∞ and 0 for none), by four
+/// running pairs (no dependency from one product to the next).
+fn extremes(r: &[f64], w: &[f64]) -> (f64, f64) {
+    let mut lo = [f64::INFINITY; 4];
+    let mut hi = [0.0_f64; 4];
+    let mut rc = r.chunks_exact(4);
+    let mut wc = w.chunks_exact(4);
+    for (r4, w4) in (&mut rc).zip(&mut wc) {
+        for l in 0..4 {
+            let x = r4[l] * w4[l];
+            lo[l] = lo[l].min(x);
+            hi[l] = hi[l].max(x);
+        }
+    }
+    for (&r1, &w1) in rc.remainder().iter().zip(wc.remainder()) {
+        let x = r1 * w1;
+        lo[0] = lo[0].min(x);
+        hi[0] = hi[0].max(x);
+    }
+    (
+        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
+        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
+    )
+}
+
 /// The smallest, over square orientations every degree, of the largest
 /// relative deviation of the outer radius from a centred square.
+///
+/// `rho` holds one radius per ray, every [`RAY_STEP_DEG`] round the turn.
+/// A centred square's radius along φ is proportional to 1 / max(|cos φ|,
+/// |sin φ|); the profile max(|cos|, |sin|) is tabulated once at the ray
+/// angles, and a square turned by t° reads it shifted by t / [`RAY_STEP_DEG`]
+/// rays.
 fn square_deviation_of(rho: &[f64]) -> f64 {
+    let n = rho.len();
+    let profile: Vec<f64> = (0..n)
+        .map(|m| {
+            let phi = (m as f64 * RAY_STEP_DEG).to_radians();
+            phi.cos().abs().max(phi.sin().abs())
+        })
+        .collect();
+    let rays_per_degree = (1.0 / RAY_STEP_DEG).round() as usize;
     let mut best = f64::INFINITY;
     for t in 0..90 {
-        let theta = (t as f64).to_radians();
-        let g: Vec<f64> = rho
-            .iter()
-            .enumerate()
-            .map(|(k, &r)| {
-                let phi = (k as f64 * RAY_STEP_DEG).to_radians() - theta;
-                r * phi.cos().abs().max(phi.sin().abs())
-            })
-            .collect();
-        let (lo, hi) = g.iter().fold((f64::INFINITY, 0.0_f64), |(lo, hi), &x| {
-            (lo.min(x), hi.max(x))
-        });
+        // φ = k·step − t°: ray k reads the profile at (k − shift) modulo
+        // the turn, in two runs without a modulo. The smallest and largest
+        // product are exact whatever the order, so four running pairs.
+        let shift = (t * rays_per_degree) % n.max(1);
+        let (lo, hi) = extremes(&rho[..shift], &profile[n - shift..]);
+        let (lo2, hi2) = extremes(&rho[shift..], &profile[..n - shift]);
+        let (lo, hi) = (lo.min(lo2), hi.max(hi2));
         // The half side that minimises the largest relative deviation.
         let a = 0.5 * (lo + hi);
         if a > 0.0 {
