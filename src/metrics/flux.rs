@@ -387,9 +387,10 @@ fn cos_deg(gamma: f64) -> f64 {
 }
 
 /// [`cos_deg`] of every angle clamped into [0, 180], into `out` (the same
-/// bits): the table entries first, in one pass without a branch (a
-/// vectorisable loop of loads, compares and selects), then, only if some
-/// angle is not a tenth of a degree, the polynomial for those.
+/// bits): the table entries first, in one pass without a branch (loads,
+/// compares and selects), then, only if some angle is not a tenth of a
+/// degree, [`cos_deg`] of every angle again (the table where it hits, the
+/// polynomial where it does not).
 fn cos_deg_clamped_into(angles: &[f64], out: &mut [f64]) {
     let mut all_hit = true;
     for (o, &g) in out.iter_mut().zip(angles) {
