@@ -104,21 +104,21 @@ impl Sampler {
         Ok(())
     }
 
-    /// Evaluates direction `dir(k)` for every k < `out.len()` with the frame
-    /// and interpolation fixed per arm, so that each arm compiles to its own
-    /// branch-free dispatch.
+    /// Evaluates every direction of `dirs` (`out.len()` of them) with the
+    /// frame and interpolation fixed per arm, so that each arm compiles to
+    /// its own branch-free dispatch.
     #[inline(always)]
-    fn run<O>(&self, dir: impl Fn(usize) -> DVec3, out: &mut [O], store: impl Fn(f64) -> O) {
+    fn run<O>(&self, dirs: impl Iterator<Item = DVec3>, out: &mut [O], store: impl Fn(f64) -> O) {
         use Interpolation::Bilinear;
         match (self.frame, self.interpolation) {
             (Frame::Rotational, Bilinear) => {
-                self.each(Frame::Rotational, Bilinear, dir, out, store)
+                self.each(Frame::Rotational, Bilinear, dirs, out, store)
             }
-            (Frame::C, Bilinear) => self.each(Frame::C, Bilinear, dir, out, store),
-            (Frame::B, Bilinear) => self.each(Frame::B, Bilinear, dir, out, store),
-            (Frame::A, Bilinear) => self.each(Frame::A, Bilinear, dir, out, store),
+            (Frame::C, Bilinear) => self.each(Frame::C, Bilinear, dirs, out, store),
+            (Frame::B, Bilinear) => self.each(Frame::B, Bilinear, dirs, out, store),
+            (Frame::A, Bilinear) => self.each(Frame::A, Bilinear, dirs, out, store),
             // Smooth mode is dominated by its sixteen-node stencil; one loop.
-            (frame, interpolation) => self.each(frame, interpolation, dir, out, store),
+            (frame, interpolation) => self.each(frame, interpolation, dirs, out, store),
         }
     }
 
@@ -127,22 +127,32 @@ impl Sampler {
         &self,
         frame: Frame,
         interpolation: Interpolation,
-        dir: impl Fn(usize) -> DVec3,
+        dirs: impl Iterator<Item = DVec3>,
         out: &mut [O],
         store: impl Fn(f64) -> O,
     ) {
-        let mut at = 0;
         if matches!(frame, Frame::C | Frame::Rotational) && interpolation == Interpolation::Bilinear
         {
             // Blocks of EXACT_LANES directions, the tail one by one.
-            for block in out.chunks_exact_mut(EXACT_LANES) {
-                let dirs = std::array::from_fn(|k| dir(at + k));
-                self.block_c(frame, &dirs, block, &store);
-                at += EXACT_LANES;
+            let mut block = [DVec3::ZERO; EXACT_LANES];
+            let mut filled = 0;
+            let mut at = 0;
+            for d in dirs {
+                block[filled] = d;
+                filled += 1;
+                if filled == EXACT_LANES {
+                    self.block_c(frame, &block, &mut out[at..at + EXACT_LANES], &store);
+                    at += EXACT_LANES;
+                    filled = 0;
+                }
             }
+            for (o, &d) in out[at..].iter_mut().zip(&block[..filled]) {
+                *o = store(self.eval(frame, interpolation, d));
+            }
+            return;
         }
-        for (k, o) in out.iter_mut().enumerate().skip(at) {
-            *o = store(self.eval(frame, interpolation, dir(k)));
+        for (o, d) in out.iter_mut().zip(dirs) {
+            *o = store(self.eval(frame, interpolation, d));
         }
     }
 
@@ -389,25 +399,34 @@ impl BakedSampler {
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_aos(s: &Sampler, dirs: &[Vec3], out: &mut [f32]) {
-    s.run(|k| dirs[k].as_dvec3(), out, |v| v as f32);
+    s.run(dirs.iter().map(|d| d.as_dvec3()), out, |v| v as f32);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_soa(s: &Sampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
-    let dir = |k: usize| DVec3::new(f64::from(xs[k]), f64::from(ys[k]), f64::from(zs[k]));
-    s.run(dir, out, |v| v as f32);
+    let dirs = xs
+        .iter()
+        .zip(ys)
+        .zip(zs)
+        .map(|((&x, &y), &z)| DVec3::new(f64::from(x), f64::from(y), f64::from(z)));
+    s.run(dirs, out, |v| v as f32);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_f64(s: &Sampler, dirs: &[DVec3], out: &mut [f64]) {
-    s.run(|k| dirs[k], out, |v| v);
+    s.run(dirs.iter().copied(), out, |v| v);
 }
 
 /// The directions `(xs[k], ys[k], zs[k])` in f64, for the grids
 /// ([`IntensityDistribution::intensity_into_soa`](super::IntensityDistribution::intensity_into_soa)).
 #[multiversion(targets("x86_64+avx2"))]
 pub(super) fn exact_soa_f64(s: &Sampler, xs: &[f64], ys: &[f64], zs: &[f64], out: &mut [f64]) {
-    s.run(|k| DVec3::new(xs[k], ys[k], zs[k]), out, |v| v);
+    let dirs = xs
+        .iter()
+        .zip(ys)
+        .zip(zs)
+        .map(|((&x, &y), &z)| DVec3::new(x, y, z));
+    s.run(dirs, out, |v| v);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
