@@ -13,6 +13,10 @@ use gonio::error::ParseErrorKind;
 use gonio::format::ReadOptions;
 use gonio::model::Header;
 
+mod common;
+#[cfg(unix)]
+use common::mkfifo;
+
 /// Far longer than any of these reads takes; a read that blocks never ends.
 const PATIENCE: Duration = Duration::from_secs(20);
 
@@ -59,16 +63,6 @@ fn warnings(p: &gonio::Photometry) -> String {
         .map(ToString::to_string)
         .collect::<Vec<_>>()
         .join("\n")
-}
-
-#[cfg(unix)]
-fn mkfifo(path: &Path) {
-    rustix::fs::mkfifoat(
-        rustix::fs::CWD,
-        path,
-        rustix::fs::Mode::from_raw_mode(0o644),
-    )
-    .expect("mkfifo");
 }
 
 #[track_caller]

@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+#[cfg(unix)]
+use crate::common::mkfifo;
 use crate::support::{Run, fixtures};
 
 fn fixture(name: &str) -> PathBuf {
@@ -305,16 +307,6 @@ fn stale_temporaries_of_a_killed_run_are_removed() {
 }
 
 // ----------------------------------------------------------- special files
-
-#[cfg(unix)]
-fn mkfifo(path: &Path) {
-    rustix::fs::mkfifoat(
-        rustix::fs::CWD,
-        path,
-        rustix::fs::Mode::from_raw_mode(0o644),
-    )
-    .expect("mkfifo");
-}
 
 #[cfg(unix)]
 #[test]

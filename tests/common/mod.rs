@@ -17,6 +17,9 @@
 //! (`../shared/…`) and, for a git worktree one level deeper, at
 //! `../../shared/…`.
 //!
+//! It also holds the one file-system helper two test crates share,
+//! [`mkfifo`].
+//!
 //! Each test crate includes this module with `mod common;` (from a folder
 //! test such as `tests/cli/`: `#[path = "../common/mod.rs"] mod common;`) and
 //! uses a part of it, hence the `dead_code` allowance.
@@ -186,4 +189,16 @@ pub(crate) fn corpus_sources() -> Vec<Source> {
         missing(&format!("{} lists no files", tsv_path.display()));
     }
     rows
+}
+
+/// Creates a named pipe at `path` (mode 0644), for the tests that check
+/// special files are refused without blocking.
+#[cfg(unix)]
+pub(crate) fn mkfifo(path: &Path) {
+    rustix::fs::mkfifoat(
+        rustix::fs::CWD,
+        path,
+        rustix::fs::Mode::from_raw_mode(0o644),
+    )
+    .expect("mkfifo");
 }
