@@ -27,10 +27,11 @@ use glam::{DVec3, Vec3};
 use crate::error::{Error, Result};
 use crate::sample::Sampler;
 
-/// The default grid size N (the table has (N + 1)² values, 1 MiB as f32).
+/// The default grid size N (the table holds 2·N·(N + 1) f32, 2 MiB: each
+/// vertex value twice, see [`BakedSampler`]).
 pub const DEFAULT_BAKED_SIZE: usize = 512;
 
-/// Largest accepted grid size N.
+/// Largest accepted grid size N (a 512 MiB table).
 pub const MAX_BAKED_SIZE: usize = 8192;
 
 /// An octahedral table of intensity (candela, f32) baked from a [`Sampler`].
@@ -38,7 +39,11 @@ pub const MAX_BAKED_SIZE: usize = 8192;
 pub struct BakedSampler {
     pub(super) n: usize,
     pub(super) half_n: f32,
-    /// `(n + 1)²` vertex values, row by row (v outer, u fastest).
+    /// The vertex values in row pairs: for each cell row j < n (v outer) and
+    /// each vertex i ≤ n (u fastest), the value at (i, j) then the value at
+    /// (i, j + 1), so that a cell's four corners are four adjacent floats
+    /// (one cache line for seven cells in eight, against two lines for a
+    /// row-by-row table). `2·n·(n + 1)` values.
     pub(super) values: Vec<f32>,
 }
 
@@ -87,7 +92,9 @@ impl BakedSampler {
     /// Bakes `sampler` into an N × N-cell octahedral grid.
     ///
     /// Refuses N outside 1..=[`MAX_BAKED_SIZE`] with [`Error::Argument`].
-    /// Allocates the (N + 1)² table and evaluates the sampler once per vertex.
+    /// Allocates the 2·N·(N + 1) table (each of the (N + 1)² vertex values
+    /// held twice, so that a lookup reads one cache line) and evaluates the
+    /// sampler once per vertex.
     pub fn new(sampler: &Sampler, n: usize) -> Result<BakedSampler> {
         if !(1..=MAX_BAKED_SIZE).contains(&n) {
             return Err(Error::Argument(format!(
@@ -95,12 +102,21 @@ impl BakedSampler {
             )));
         }
         let step = 2.0 / n as f64;
-        let mut values = Vec::with_capacity((n + 1) * (n + 1));
+        let row = n + 1;
+        let mut values = vec![0.0f32; 2 * n * row];
         for j in 0..=n {
             let v = -1.0 + step * j as f64;
             for i in 0..=n {
                 let u = -1.0 + step * i as f64;
-                values.push(sampler.intensity(direction(u, v)) as f32);
+                let value = sampler.intensity(direction(u, v)) as f32;
+                // Vertex (i, j) is the low corner of cell row j and the high
+                // one of row j − 1.
+                if j < n {
+                    values[2 * (j * row + i)] = value;
+                }
+                if j > 0 {
+                    values[2 * ((j - 1) * row + i) + 1] = value;
+                }
             }
         }
         Ok(BakedSampler {
@@ -133,12 +149,11 @@ impl BakedSampler {
         let i = (fu as usize).min(n - 1);
         let j = (fv as usize).min(n - 1);
         let (tu, tv) = (fu - i as f32, fv - j as f32);
-        let row = n + 1;
-        let k = j * row + i;
-        // The four corners lie in one slice: one bounds check, not four.
-        let t = &self.values[k..k + row + 2];
-        let lo = t[0] + tu * (t[1] - t[0]);
-        let hi = t[row] + tu * (t[row + 1] - t[row]);
+        let k = 2 * (j * (n + 1) + i);
+        // The four corners: (i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1).
+        let t = &self.values[k..k + 4];
+        let lo = t[0] + tu * (t[2] - t[0]);
+        let hi = t[1] + tu * (t[3] - t[1]);
         lo + tv * (hi - lo)
     }
 
