@@ -1,9 +1,18 @@
-//! Fast arctangents for the sampler's hot path: a table-driven `atan2` (one
-//! division and a degree-6 Taylor polynomial about the nearest of 65 nodes,
-//! coefficients computed at compile time in double-double arithmetic) and the
-//! polar-angle and azimuth forms built on it.
+//! Fast arctangents for the sampler's hot path, in two forms that agree to
+//! a few ulp (both within 5·10⁻¹⁶ rad of the exact angle):
+//!
+//! - for one direction, where latency counts, a table-driven `atan2` (one
+//!   division, which runs alongside the square root of a polar angle, and a
+//!   degree-6 Taylor polynomial about the nearest of 65 nodes, coefficients
+//!   computed at compile time in double-double arithmetic), with the
+//!   polar-angle and azimuth forms built on it;
+//! - for the lanes of a batch, where throughput counts, a table-free form
+//!   (a division that also reduces the argument to |t| ≤ tan(π/8), then a
+//!   degree-21 odd polynomial), straight-line code that the compiler runs
+//!   side by side in vector registers. A table row per lane would have to
+//!   be fetched lane by lane.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// The arctangent table has a node every 1/`ATAN_STEPS` of [0, 1].
 const ATAN_STEPS: usize = 64;
@@ -148,22 +157,6 @@ fn atan_unit(r: f64) -> f64 {
     atan_poly(atan_row(r), r)
 }
 
-/// [`atan_unit`] of every lane (the same bits), in two passes: the table
-/// rows, copied lane by lane into coefficient columns, then the
-/// polynomials, in straight-line arithmetic that runs the lanes side by side
-/// in vector registers.
-#[inline(always)]
-fn atan_unit_lanes<const L: usize>(r: &[f64; L]) -> [f64; L] {
-    let mut columns = [[0.0; L]; 8];
-    for k in 0..L {
-        let row = atan_row(r[k]);
-        for (column, &c) in columns.iter_mut().zip(row) {
-            column[k] = c;
-        }
-    }
-    std::array::from_fn(|k| atan_poly(&std::array::from_fn(|n| columns[n][k]), r[k]))
-}
-
 /// The offset and sign bit that turn atan(min/max) into the angle of the
 /// half-plane y ≥ 0, by quadrant code (|y| > |x|) + 2·(x < 0): the angle is
 /// offset ± atan, the sign applied by flipping the bit (a one-cycle `xor`
@@ -228,8 +221,8 @@ pub(crate) fn atan2_finite(y: f64, x: f64) -> f64 {
 
 /// The polar angle atan2(ρ, w) in [0, π] from the square ρ² ≥ 0 of a leg
 /// and a finite w with ρ² + w² normal (not zero, not subnormal) — what a
-/// finite direction of normal length gives (γ from ρ² = x² + y² and w = −z; a latitude is π/2 minus
-/// one). As [`atan2_finite`] without its zero case and sign, and with the
+/// finite direction of normal length gives (γ from ρ² = x² + y² and w = −z;
+/// a latitude is π/2 minus one). As [`atan2_finite`] without its zero case and sign, and with the
 /// square root off the critical path: the ratio is ρ·(1/|w|) or
 /// |w|·(1/ρ²)·ρ, whose divisions run alongside the square root instead of
 /// after it (for about 1 ulp more rounding). Other arguments give
@@ -237,15 +230,6 @@ pub(crate) fn atan2_finite(y: f64, x: f64) -> f64 {
 #[inline(always)]
 #[must_use]
 pub(crate) fn polar_angle(rho2: f64, w: f64) -> f64 {
-    let (r, q) = polar_ratio(rho2, w);
-    polar_finish(r, q)
-}
-
-/// The first half of [`polar_angle`]: the reduced ratio in [0, 1] and the
-/// octant code, in arithmetic only (no table), so that a batch can run it
-/// for several directions side by side in vector registers.
-#[inline(always)]
-pub(crate) fn polar_ratio(rho2: f64, w: f64) -> (f64, u64) {
     let aw = w.abs();
     let steep = rho2 > aw * aw;
     let rho = rho2.sqrt();
@@ -255,25 +239,9 @@ pub(crate) fn polar_ratio(rho2: f64, w: f64) -> (f64, u64) {
     } else {
         rho * (1.0 / aw)
     };
-    (r, u64::from(steep) | u64::from(w < 0.0) << 1)
-}
-
-/// The second half of [`polar_angle`], from [`polar_ratio`]'s values.
-#[inline(always)]
-pub(crate) fn polar_finish(r: f64, q: u64) -> f64 {
     let a = atan_unit(r);
-    let q = (q & 3) as usize;
+    let q = usize::from(steep) | usize::from(w < 0.0) << 1;
     OCTANT_OFFSET[q] + f64::from_bits(a.to_bits() ^ OCTANT_NEGATE[q])
-}
-
-/// [`polar_finish`] of every lane (the same bits).
-#[inline(always)]
-pub(crate) fn polar_finish_lanes<const L: usize>(r: &[f64; L], q: &[u64; L]) -> [f64; L] {
-    let a = atan_unit_lanes(r);
-    std::array::from_fn(|k| {
-        let q = (q[k] & 3) as usize;
-        OCTANT_OFFSET[q] + f64::from_bits(a[k].to_bits() ^ OCTANT_NEGATE[q])
-    })
 }
 
 /// The offsets and sign bits of [`azimuth`], by quadrant code
@@ -298,35 +266,113 @@ const AZIMUTH_NEGATE: [u64; 8] = [0, 1 << 63, 1 << 63, 0, 1 << 63, 0, 0, 1 << 63
 #[inline(always)]
 #[must_use]
 pub(crate) fn azimuth(y: f64, x: f64) -> f64 {
-    let (r, q) = azimuth_ratio(y, x);
-    azimuth_finish(r, q)
-}
-
-/// The first half of [`azimuth`] (as [`polar_ratio`] is of [`polar_angle`]).
-#[inline(always)]
-pub(crate) fn azimuth_ratio(y: f64, x: f64) -> (f64, u64) {
     let (r, steep) = octant_ratio(y, x);
-    (
-        r,
-        u64::from(steep) | u64::from(x < 0.0) << 1 | u64::from(y < 0.0) << 2,
-    )
-}
-
-/// The second half of [`azimuth`], from [`azimuth_ratio`]'s values.
-#[inline(always)]
-pub(crate) fn azimuth_finish(r: f64, q: u64) -> f64 {
     let a = atan_unit(r);
-    let q = (q & 7) as usize;
+    let q = usize::from(steep) | usize::from(x < 0.0) << 1 | usize::from(y < 0.0) << 2;
     AZIMUTH_OFFSET[q] + f64::from_bits(a.to_bits() ^ AZIMUTH_NEGATE[q])
 }
 
-/// [`azimuth_finish`] of every lane (the same bits).
+// The batch form: no table, selects rather than branches.
+
+/// tan(π/8) = √2 − 1: a ratio above it is reduced through
+/// atan r = π/4 + atan((r − 1)/(r + 1)), into [−tan(π/8), tan(π/8)].
+const TAN_PI_8: f64 = 0.41421356237309503;
+
+/// atan t = t + t·s·P(s), s = t², for |t| ≤ tan(π/8): the coefficients of P,
+/// lowest first. P is the degree-10 Chebyshev fit of (atan t − t)/t³ over
+/// that range, within 3·10⁻¹⁷ of it; `docs/atan_coefficients.py` computes it
+/// in 60-digit arithmetic and checks [`atan_ratio`] against the exact
+/// arctangent (2.3 ulp at worst, 1.3·10⁻¹⁶ rad).
+const ATAN_P: [f64; 11] = [
+    -0.3333333333333333,
+    0.1999999999999552,
+    -0.14285714284666542,
+    0.11111111015256361,
+    -0.09090904578123903,
+    0.07692183190826087,
+    -0.06664511447381948,
+    0.0585814891280221,
+    -0.0508544973794026,
+    0.03923165829558719,
+    -0.01917688711906226,
+];
+
+/// atan(n/d) for 0 ≤ n ≤ d, d > 0 (and d below 8·10³⁰⁷, so that n + d is
+/// finite), in [0, π/4]; NaN gives NaN. One division, which also does the
+/// reduction above tan(π/8) (atan(n/d) = π/4 + atan((n − d)/(n + d))), then
+/// the polynomial by Estrin's scheme (short dependency chains).
 #[inline(always)]
-pub(crate) fn azimuth_finish_lanes<const L: usize>(r: &[f64; L], q: &[u64; L]) -> [f64; L] {
-    let a = atan_unit_lanes(r);
+fn atan_ratio(n: f64, d: f64) -> f64 {
+    let above = n > TAN_PI_8 * d;
+    let (num, den, offset) = if above {
+        (n - d, n + d, FRAC_PI_4)
+    } else {
+        (n, d, 0.0)
+    };
+    let t = num / den;
+    let s = t * t;
+    let (s2, c) = (s * s, &ATAN_P);
+    let s4 = s2 * s2;
+    let s8 = s4 * s4;
+    let q0 = (c[0] + s * c[1]) + s2 * (c[2] + s * c[3]);
+    let q1 = (c[4] + s * c[5]) + s2 * (c[6] + s * c[7]);
+    let q2 = (c[8] + s * c[9]) + s2 * c[10];
+    let p = (q0 + s4 * q1) + s8 * q2;
+    offset + (t + (t * s) * p)
+}
+
+/// The offset of a half-plane angle by quadrant code (as [`OCTANT_OFFSET`]):
+/// π/2 when steep, else π when left, else 0.
+#[inline(always)]
+fn half_plane_offset(steep: bool, left: bool) -> f64 {
+    if steep {
+        FRAC_PI_2
+    } else if left {
+        PI
+    } else {
+        0.0
+    }
+}
+
+/// offset + a, or offset − a when `negate` (by the sign bit).
+#[inline(always)]
+fn signed_offset(offset: f64, negate: bool, a: f64) -> f64 {
+    offset + f64::from_bits(a.to_bits() ^ u64::from(negate) << 63)
+}
+
+/// [`polar_angle`] of every lane, ρ² and w by lane, in the batch form: the
+/// same angle to a few ulp (not the same bits), with a square root and one
+/// division a lane.
+#[inline(always)]
+pub(crate) fn polar_angle_lanes<const L: usize>(rho2: &[f64; L], w: &[f64; L]) -> [f64; L] {
     std::array::from_fn(|k| {
-        let q = (q[k] & 7) as usize;
-        AZIMUTH_OFFSET[q] + f64::from_bits(a[k].to_bits() ^ AZIMUTH_NEGATE[q])
+        let (rho, aw) = (rho2[k].sqrt(), w[k].abs());
+        let steep = rho > aw;
+        let (n, d) = if steep { (aw, rho) } else { (rho, aw) };
+        let left = w[k] < 0.0;
+        signed_offset(
+            half_plane_offset(steep, left),
+            steep != left,
+            atan_ratio(n, d),
+        )
+    })
+}
+
+/// [`azimuth`] of every lane, y and x by lane, in the batch form (as
+/// [`polar_angle_lanes`]): below the x axis 2π − the half-plane angle.
+#[inline(always)]
+pub(crate) fn azimuth_lanes<const L: usize>(y: &[f64; L], x: &[f64; L]) -> [f64; L] {
+    std::array::from_fn(|k| {
+        let (ax, ay) = (x[k].abs(), y[k].abs());
+        let steep = ay > ax;
+        let (n, d) = if steep { (ax, ay) } else { (ay, ax) };
+        // d = 0 only when both are 0, and then n = 0: 0/1 rather than 0/0.
+        let d = if d > 0.0 { d } else { 1.0 };
+        let (left, below) = (x[k] < 0.0, y[k] < 0.0);
+        let half = half_plane_offset(steep, left);
+        // 2π − 0, π/2 or π: exact, or the rounding of 3π/2.
+        let offset = if below { TAU - half } else { half };
+        signed_offset(offset, (steep != left) != below, atan_ratio(n, d))
     })
 }
 
@@ -409,5 +455,106 @@ mod tests {
         }
         assert_eq!(atan_unit(0.0), 0.0);
         assert!(atan_unit(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn reduced_arctangent_matches_the_library_on_both_sides_of_its_split() {
+        // Every 2⁻¹⁶ of [0, 1], and the neighbours of the split at tan(π/8).
+        let split = [
+            f64::from_bits(TAN_PI_8.to_bits() - 1),
+            TAN_PI_8,
+            f64::from_bits(TAN_PI_8.to_bits() + 1),
+        ];
+        let grid = (0..=1u32 << 16).map(|k| f64::from(k) / f64::from(1u32 << 16));
+        for r in grid.chain(split) {
+            let (got, want) = (atan_ratio(r, 1.0), r.atan());
+            // A few ulp: the reduction's subtraction and division round.
+            assert!(
+                (got - want).abs() <= 4.0 * f64::EPSILON * want,
+                "atan({r}) = {got}, libm {want}"
+            );
+            // The scale of the pair does not matter beyond rounding.
+            assert!((atan_ratio(r * 3e-300, 3e-300) - want).abs() <= 4.0 * f64::EPSILON * want);
+        }
+        assert_eq!(atan_ratio(0.0, 1.0), 0.0);
+        assert_eq!(atan_ratio(1.0, 1.0), FRAC_PI_4);
+        assert_eq!(atan_ratio(5.0, 5.0), FRAC_PI_4);
+        assert!(atan_ratio(f64::NAN, 1.0).is_nan());
+        assert!(atan_ratio(1.0, f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn batch_angles_agree_with_the_scalar_ones() {
+        /// Both forms are within 5·10⁻¹⁶ rad of the exact angle.
+        const EPS: f64 = 1e-15;
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for block in 0..20_000 {
+            let scale = 10f64.powi(block % 9 - 4);
+            let (a, b): ([f64; 8], [f64; 8]) = (
+                std::array::from_fn(|_| next() * scale),
+                std::array::from_fn(|_| next()),
+            );
+            let rho2 = a.map(|a| a * a);
+            let (polar, azim) = (polar_angle_lanes(&rho2, &b), azimuth_lanes(&a, &b));
+            for k in 0..8 {
+                let p = polar_angle(rho2[k], b[k]);
+                assert!(
+                    (polar[k] - p).abs() < EPS,
+                    "polar {} {}: {} vs {p}",
+                    a[k],
+                    b[k],
+                    polar[k]
+                );
+                assert!((polar[k] - a[k].abs().atan2(b[k])).abs() < EPS);
+                let z = azimuth(a[k], b[k]);
+                assert!(
+                    (azim[k] - z).abs() < EPS,
+                    "azimuth {} {}: {} vs {z}",
+                    a[k],
+                    b[k],
+                    azim[k]
+                );
+                assert!((azim[k] - a[k].atan2(b[k]).rem_euclid(TAU)).abs() < EPS);
+            }
+        }
+        // The exact angles at the axes and diagonals, as the scalar forms give.
+        let (rho2, w) = (
+            [0.0, 0.0, 1.0, 1.0, 4.0, 4.0, 1.0, 1.0],
+            [1.0, -1.0, 0.0, -0.0, 2.0, -2.0, 1.0, -1.0],
+        );
+        let want = [
+            0.0,
+            PI,
+            FRAC_PI_2,
+            FRAC_PI_2,
+            FRAC_PI_4,
+            0.75 * PI,
+            FRAC_PI_4,
+            0.75 * PI,
+        ];
+        assert_eq!(polar_angle_lanes(&rho2, &w), want);
+        assert_eq!(want, std::array::from_fn(|k| polar_angle(rho2[k], w[k])));
+        let (y, x) = (
+            [0.0, -0.0, 0.0, -1.0, -1.0, 1.0, 2.0, -2.0],
+            [0.0, -0.0, -1.0, 0.0, 1.0, 0.0, 2.0, -2.0],
+        );
+        let want = [
+            0.0,
+            0.0,
+            PI,
+            1.5 * PI,
+            1.75 * PI,
+            FRAC_PI_2,
+            FRAC_PI_4,
+            1.25 * PI,
+        ];
+        assert_eq!(azimuth_lanes(&y, &x), want);
+        assert_eq!(want, std::array::from_fn(|k| azimuth(y[k], x[k])));
     }
 }

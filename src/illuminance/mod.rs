@@ -807,9 +807,13 @@ mod tests {
 
             /// The batched point lists (luminaire by luminaire through the
             /// sampler's batch lookup, points in vector lanes) give what
-            /// [`illuminance_at`] gives point by point, bit for bit and with
-            /// the same too-close count: points behind the surface, beside
-            /// a luminaire and on every side of a turned and tilted table.
+            /// [`illuminance_at`] gives point by point, with the same
+            /// too-close count and the same unlit points: points behind the
+            /// surface, beside a luminaire and on every side of a turned and
+            /// tilted table. The geometry is the same arithmetic; the batch
+            /// lookup's angles agree with the scalar ones to a few ulp, so
+            /// the sums agree to 10⁻⁹ (the profile never falls below 50 cd,
+            /// so no term's relative error can exceed 10⁻⁹).
             #[test]
             fn batched_points_equal_point_by_point(
                 poses in prop::collection::vec((v3(3.0), -360.0..360.0f64, -180.0..180.0f64), 1..4),
@@ -838,7 +842,11 @@ mod tests {
                 for (k, &q) in points.iter().enumerate() {
                     let e = illuminance_at(&lum, q, normal);
                     want_close += usize::from(e.too_close > 0);
-                    prop_assert_eq!(out[k].to_bits(), e.lux.to_bits(), "point {} at {}", k, q);
+                    prop_assert!(
+                        (out[k] - e.lux).abs() <= 1e-9 * e.lux,
+                        "point {} at {}: {} vs {}", k, q, out[k], e.lux
+                    );
+                    prop_assert_eq!(out[k] == 0.0, e.lux == 0.0, "unlit point {} at {}", k, q);
                 }
                 prop_assert_eq!(close, want_close);
             }

@@ -1,37 +1,42 @@
 //! Batch evaluation: the intensity toward many directions in one call, for
 //! renderers and illuminance grids.
 //!
-//! [`Sampler::intensity_batch`] (and its SoA and f64 forms) gives exactly what
-//! [`Sampler::intensity_f32`] gives for each direction: it runs the same
-//! evaluation, with the sampler's frame and interpolation decided once per
-//! call instead of once per direction, so the loop body is one straight path
-//! (no dispatch, no call) whose independent iterations the processor overlaps.
+//! [`Sampler::intensity_batch`] (and its SoA and f64 forms) gives what
+//! [`Sampler::intensity_f32`] gives for each direction, with the sampler's
+//! frame and interpolation decided once per call instead of once per
+//! direction, so the loop body is one straight path (no dispatch, no call).
 //! [`BakedSampler::intensity_batch`] does the same for the baked table.
 //!
 //! Method: plain Rust on stable, no explicit SIMD. The baked batch and the
-//! exact batch of type C tables in bilinear mode run blocks of 8 directions
+//! exact batch of type C tables in bilinear mode run blocks of directions
 //! in passes over all lanes, each straight-line code that the compiler packs
 //! into vector instructions (checked with `objdump`): the octahedral
-//! coordinates and cells, or the octant ratios, square roots and divisions;
-//! the arctangents, whose table rows are copied lane by lane into
-//! coefficient columns before the polynomials run over them; the cells and
-//! fractions; the corner reads (per lane: gathers from data-dependent rows)
-//! and the blend. Each lane runs the scalar path's operations, so the values
-//! are the same bits. Every entry point is compiled for baseline x86-64 and
-//! for AVX2, and the `multiversion` crate picks one on the first call; Rust
-//! never fuses a multiply and an add by itself, so both give the same bits.
-//! Other frames and smooth mode take one direction at a time. No call
-//! allocates. A length mismatch is an
-//! [`Error::Argument`] and nothing is written.
+//! coordinates and cells, or the two angles; the cells and fractions; the
+//! corner reads (per lane: gathers from data-dependent rows) and the blend.
+//! The directions are read into coordinate lanes straight from the caller's
+//! slices, a block at a time.
+//!
+//! The exact batch's angles come from the table-free arctangent of
+//! [`crate::geometry`] (a division and a polynomial a lane), which agrees
+//! with the scalar path's table-driven one to a few ulp (both are within
+//! 5·10⁻¹⁶ rad of the exact angle): the values agree to about 10⁻¹³ of the
+//! table's peak, far inside f32 precision. The scalar path keeps the table,
+//! whose one division runs alongside the square root: for one direction at
+//! a time latency counts, for a batch throughput. The baked batch runs the
+//! scalar path's operations, so it gives the same bits. Every entry point is
+//! compiled for baseline x86-64 and for AVX2, and the `multiversion` crate
+//! picks one on the first call; Rust never fuses a multiply and an add by
+//! itself, so both builds give the same bits. Other frames and smooth mode
+//! take one direction at a time (the scalar path's values exactly). No call
+//! allocates. A length mismatch is an [`Error::Argument`] and nothing is
+//! written.
 
 use glam::{DVec3, Vec3};
 use multiversion::multiversion;
 
 use super::{BakedSampler, Frame, Interpolation, Sampler};
 use crate::error::{Error, Result};
-use crate::geometry::{
-    azimuth_finish_lanes, azimuth_ratio, normal_or_above, polar_finish_lanes, polar_ratio,
-};
+use crate::geometry::{azimuth_lanes, normal_or_above, polar_angle_lanes};
 
 /// Directions per block of the exact batch loops (type C, bilinear).
 const EXACT_LANES: usize = 8;
@@ -106,11 +111,11 @@ impl Sampler {
         Ok(())
     }
 
-    /// Evaluates every direction of `dirs` (`out.len()` of them) with the
+    /// Evaluates every direction of `dirs` into `out` (as long) with the
     /// frame and interpolation fixed per arm, so that each arm compiles to
     /// its own branch-free dispatch.
     #[inline(always)]
-    fn run<O>(&self, dirs: impl Iterator<Item = DVec3>, out: &mut [O], store: impl Fn(f64) -> O) {
+    fn run<O>(&self, dirs: &impl Directions, out: &mut [O], store: impl Fn(f64) -> O) {
         use Interpolation::Bilinear;
         match (self.frame, self.interpolation) {
             (Frame::Rotational, Bilinear) => {
@@ -129,80 +134,59 @@ impl Sampler {
         &self,
         frame: Frame,
         interpolation: Interpolation,
-        dirs: impl Iterator<Item = DVec3>,
+        dirs: &impl Directions,
         out: &mut [O],
         store: impl Fn(f64) -> O,
     ) {
+        let mut done = 0;
         if matches!(frame, Frame::C | Frame::Rotational) && interpolation == Interpolation::Bilinear
         {
-            // Blocks of EXACT_LANES directions, the tail one by one.
-            let mut block = [DVec3::ZERO; EXACT_LANES];
-            let mut filled = 0;
-            let mut at = 0;
-            for d in dirs {
-                block[filled] = d;
-                filled += 1;
-                if filled == EXACT_LANES {
-                    self.block_c(frame, &block, &mut out[at..at + EXACT_LANES], &store);
-                    at += EXACT_LANES;
-                    filled = 0;
-                }
+            // Blocks of EXACT_LANES directions, the tail one by one below.
+            for (b, o) in out.chunks_exact_mut(EXACT_LANES).enumerate() {
+                self.block_c(frame, &dirs.lanes(b), o, &store);
             }
-            for (o, &d) in out[at..].iter_mut().zip(&block[..filled]) {
-                *o = store(self.eval(frame, interpolation, d));
-            }
-            return;
+            done = out.len() / EXACT_LANES * EXACT_LANES;
         }
-        for (o, d) in out.iter_mut().zip(dirs) {
-            *o = store(self.eval(frame, interpolation, d));
+        for (k, o) in out.iter_mut().enumerate().skip(done) {
+            *o = store(self.eval(frame, interpolation, dirs.at(k)));
         }
     }
 
     /// [`eval`](Sampler::eval) of a type C frame (with or without planes)
-    /// in bilinear mode for one block of directions, in passes over all
-    /// lanes: the octant ratios and codes, the arctangents, the cells, the
-    /// corners and the blend. Every pass but the table reads is arithmetic
-    /// only, which the compiler packs into vector registers. The same
-    /// operations per lane as the scalar path, so the same bits. A block
-    /// with a direction too short or too long to square (or not finite)
-    /// goes the scalar way.
+    /// in bilinear mode for one block of directions (x, y, z lanes), in
+    /// passes over all lanes: the angles (by the batch arctangent, so to a
+    /// few ulp of the scalar ones), the cells, the corners and the blend.
+    /// Every pass but the table reads is arithmetic only, which the compiler
+    /// packs into vector registers. A block with a direction too short or too long to square
+    /// (or not finite) goes the scalar way.
     #[inline(always)]
     fn block_c<O>(
         &self,
         frame: Frame,
-        dirs: &[DVec3; EXACT_LANES],
+        [x, y, z]: &[[f64; EXACT_LANES]; 3],
         out: &mut [O],
         store: &impl Fn(f64) -> O,
     ) {
-        let normal = dirs
-            .iter()
-            .fold(true, |all, d| all & normal_or_above(d.length_squared()));
+        let normal = (0..EXACT_LANES).fold(true, |all, k| {
+            all & normal_or_above(x[k] * x[k] + y[k] * y[k] + z[k] * z[k])
+        });
         if !normal {
-            for (o, &d) in out.iter_mut().zip(dirs) {
+            for (k, o) in out.iter_mut().enumerate() {
+                let d = DVec3::new(x[k], y[k], z[k]);
                 *o = store(self.eval(frame, Interpolation::Bilinear, d));
             }
             return;
         }
-        // Pass 1: the octant ratios and codes (arithmetic only).
-        let mut rg = [0.0; EXACT_LANES];
-        let mut qg = [0u64; EXACT_LANES];
-        let mut rc = [0.0; EXACT_LANES];
-        let mut qc = [0u64; EXACT_LANES];
-        for k in 0..EXACT_LANES {
-            let d = dirs[k];
-            (rg[k], qg[k]) = polar_ratio(d.x * d.x + d.y * d.y, -d.z);
-            if frame == Frame::C {
-                (rc[k], qc[k]) = azimuth_ratio(d.y, d.x);
-            }
-        }
-        // Pass 2: the arctangents (a table row per lane, then arithmetic).
-        let b = polar_finish_lanes(&rg, &qg);
+        // Pass 1: the angles, in the batch form of the arctangent (a division
+        // and a polynomial a lane, no table).
+        let rho2: [f64; EXACT_LANES] = std::array::from_fn(|k| x[k] * x[k] + y[k] * y[k]);
+        let b = polar_angle_lanes(&rho2, &z.map(|z| -z));
         let a = if frame == Frame::C {
-            azimuth_finish_lanes(&rc, &qc)
+            azimuth_lanes(y, x)
         } else {
             [0.0; EXACT_LANES]
         };
-        // Pass 3: cells and fractions, γ range test (as `lookup_in`).
+        // Pass 2: cells and fractions, γ range test (as `lookup_in`).
         let mut inside = [false; EXACT_LANES];
         let mut j = [0u32; EXACT_LANES];
         let mut tb = [0.0; EXACT_LANES];
@@ -215,7 +199,7 @@ impl Sampler {
         if frame == Frame::C {
             self.a.locate_lanes(&a, &mut i, &mut ta);
         }
-        // Pass 4: the corners (a gather per lane), then the blend.
+        // Pass 3: the corners (a gather per lane), then the blend.
         let nb = self.b.len();
         let mut v = [[0.0; EXACT_LANES]; 4];
         for k in 0..EXACT_LANES {
@@ -394,40 +378,107 @@ impl BakedSampler {
     }
 }
 
+/// The directions of a batch in the layout the caller holds them: a block
+/// of lanes at a time for the vector passes (read straight from the
+/// caller's slices, one bounds check a block), one at a time for the rest.
+trait Directions {
+    /// Directions `EXACT_LANES·b ..` as x, y and z lanes in f64.
+    fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3];
+    /// Direction k in f64.
+    fn at(&self, k: usize) -> DVec3;
+}
+
+/// One block of a slice, `EXACT_LANES` long.
+#[inline(always)]
+fn block_of<T>(s: &[T], b: usize) -> &[T] {
+    &s[b * EXACT_LANES..(b + 1) * EXACT_LANES]
+}
+
+/// The x, y and z lanes of one block, from a getter per coordinate.
+#[inline(always)]
+fn lanes_of<C: Into<f64>>(
+    x: impl Fn(usize) -> C,
+    y: impl Fn(usize) -> C,
+    z: impl Fn(usize) -> C,
+) -> [[f64; EXACT_LANES]; 3] {
+    [
+        std::array::from_fn(|k| x(k).into()),
+        std::array::from_fn(|k| y(k).into()),
+        std::array::from_fn(|k| z(k).into()),
+    ]
+}
+
+/// f32 directions, one `Vec3` each.
+struct Aos32<'a>(&'a [Vec3]);
+
+impl Directions for Aos32<'_> {
+    #[inline(always)]
+    fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3] {
+        let d = block_of(self.0, b);
+        lanes_of(|k| d[k].x, |k| d[k].y, |k| d[k].z)
+    }
+    #[inline(always)]
+    fn at(&self, k: usize) -> DVec3 {
+        self.0[k].as_dvec3()
+    }
+}
+
+/// f64 directions, one `DVec3` each.
+struct Aos64<'a>(&'a [DVec3]);
+
+impl Directions for Aos64<'_> {
+    #[inline(always)]
+    fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3] {
+        let d = block_of(self.0, b);
+        lanes_of(|k| d[k].x, |k| d[k].y, |k| d[k].z)
+    }
+    #[inline(always)]
+    fn at(&self, k: usize) -> DVec3 {
+        self.0[k]
+    }
+}
+
+/// Directions as three coordinate slices of f32 or f64.
+struct Soa<'a, T>([&'a [T]; 3]);
+
+impl<T: Copy + Into<f64>> Directions for Soa<'_, T> {
+    #[inline(always)]
+    fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3] {
+        let [x, y, z] = self.0;
+        let (x, y, z) = (block_of(x, b), block_of(y, b), block_of(z, b));
+        lanes_of(|k| x[k], |k| y[k], |k| z[k])
+    }
+    #[inline(always)]
+    fn at(&self, k: usize) -> DVec3 {
+        let [x, y, z] = self.0.map(|s| s[k].into());
+        DVec3::new(x, y, z)
+    }
+}
+
 // The batch loops, each compiled for baseline x86-64 and for AVX2 (four f64
 // or eight f32 lanes per instruction instead of two or four), chosen at run
 // time on the first call. The code is the same, so are the values.
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_aos(s: &Sampler, dirs: &[Vec3], out: &mut [f32]) {
-    s.run(dirs.iter().map(|d| d.as_dvec3()), out, |v| v as f32);
+    s.run(&Aos32(dirs), out, |v| v as f32);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_soa(s: &Sampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
-    let dirs = xs
-        .iter()
-        .zip(ys)
-        .zip(zs)
-        .map(|((&x, &y), &z)| DVec3::new(f64::from(x), f64::from(y), f64::from(z)));
-    s.run(dirs, out, |v| v as f32);
+    s.run(&Soa([xs, ys, zs]), out, |v| v as f32);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_f64(s: &Sampler, dirs: &[DVec3], out: &mut [f64]) {
-    s.run(dirs.iter().copied(), out, |v| v);
+    s.run(&Aos64(dirs), out, |v| v);
 }
 
 /// The directions `(xs[k], ys[k], zs[k])` in f64, for the grids
 /// ([`IntensityDistribution::intensity_into_soa`](super::IntensityDistribution::intensity_into_soa)).
 #[multiversion(targets("x86_64+avx2"))]
 pub(super) fn exact_soa_f64(s: &Sampler, xs: &[f64], ys: &[f64], zs: &[f64], out: &mut [f64]) {
-    let dirs = xs
-        .iter()
-        .zip(ys)
-        .zip(zs)
-        .map(|((&x, &y), &z)| DVec3::new(x, y, z));
-    s.run(dirs, out, |v| v);
+    s.run(&Soa([xs, ys, zs]), out, |v| v);
 }
 
 #[multiversion(targets("x86_64+avx2"))]

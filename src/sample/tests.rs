@@ -657,9 +657,13 @@ fn arb_any_table() -> impl Strategy<Value = Photometry> {
 }
 
 proptest! {
-    /// The batch lookups give the scalar path's values bit for bit, in every
-    /// layout (rotational, quadrant, both bilateral, full, uneven), types C,
-    /// B and A, both interpolations; AoS, SoA and f64 forms alike.
+    /// The batch lookups give the scalar path's values in every layout
+    /// (rotational, quadrant, both bilateral, full, uneven), types C, B and
+    /// A, both interpolations; AoS, SoA and f64 forms alike. The exact batch
+    /// computes its angles with the table-free arctangent, which agrees with
+    /// the scalar one to a few ulp, so the values agree to 10⁻¹⁰ of the peak
+    /// (and the f32 ones to that plus their own rounding); the baked batch
+    /// runs the scalar operations, so it gives the same bits.
     #[test]
     fn batch_equals_scalar(p in arb_any_table(), dirs in arb_dirs(), smooth in any::<bool>()) {
         let mode = if smooth { Interpolation::Smooth } else { Interpolation::Bilinear };
@@ -674,11 +678,13 @@ proptest! {
         let d64: Vec<DVec3> = dirs.iter().map(|d| d.as_dvec3()).collect();
         let mut out64 = vec![-1.0f64; dirs.len()];
         s.intensity_batch_f64(&d64, &mut out64).unwrap();
+        let slack = 1e-10 * s.max_candela().max(1.0);
         for (k, d) in dirs.iter().enumerate() {
-            let want = s.intensity_f32(*d);
-            prop_assert_eq!(out[k].to_bits(), want.to_bits(), "{} at {}", k, d);
-            prop_assert_eq!(soa[k].to_bits(), want.to_bits(), "soa {} at {}", k, d);
-            prop_assert_eq!(out64[k].to_bits(), s.intensity(d64[k]).to_bits(), "f64 {}", k);
+            let want = s.intensity(d64[k]);
+            let slack32 = slack + f64::from(f32::EPSILON) * want.abs();
+            prop_assert!((out64[k] - want).abs() <= slack, "f64 {} at {}: {} vs {}", k, d, out64[k], want);
+            prop_assert!((f64::from(out[k]) - want).abs() <= slack32, "{} at {}: {} vs {}", k, d, out[k], want);
+            prop_assert!((f64::from(soa[k]) - want).abs() <= slack32, "soa {} at {}: {} vs {}", k, d, soa[k], want);
         }
         let baked = BakedSampler::new(&s, 16).unwrap();
         baked.intensity_batch(&dirs, &mut out).unwrap();
