@@ -8,7 +8,7 @@
 //!   polar-angle and azimuth forms built on it;
 //! - for the lanes of a batch, where throughput counts, a table-free form
 //!   (a division that also reduces the argument to |t| ≤ tan(π/8), then a
-//!   degree-21 odd polynomial), straight-line code that the compiler runs
+//!   degree-23 odd polynomial), straight-line code that the compiler runs
 //!   side by side in vector registers. A table row per lane would have to
 //!   be fetched lane by lane.
 
@@ -222,11 +222,11 @@ pub(crate) fn atan2_finite(y: f64, x: f64) -> f64 {
 /// The polar angle atan2(ρ, w) in [0, π] from the square ρ² ≥ 0 of a leg
 /// and a finite w with ρ² + w² normal (not zero, not subnormal) — what a
 /// finite direction of normal length gives (γ from ρ² = x² + y² and w = −z;
-/// a latitude is π/2 minus one). As [`atan2_finite`] without its zero case and sign, and with the
-/// square root off the critical path: the ratio is ρ·(1/|w|) or
-/// |w|·(1/ρ²)·ρ, whose divisions run alongside the square root instead of
-/// after it (for about 1 ulp more rounding). Other arguments give
-/// unspecified angles (but no panic).
+/// a latitude is π/2 minus one). As [`atan2_finite`] without its zero case
+/// and sign, and with the square root off the critical path: the ratio is
+/// ρ·(1/|w|) or |w|·(1/ρ²)·ρ, whose divisions run alongside the square root
+/// instead of after it (for about 1 ulp more rounding). Other arguments
+/// give unspecified angles (but no panic).
 #[inline(always)]
 #[must_use]
 pub(crate) fn polar_angle(rho2: f64, w: f64) -> f64 {

@@ -19,8 +19,9 @@
 //! The exact batch's angles come from the table-free arctangent of
 //! [`crate::geometry`] (a division and a polynomial a lane), which agrees
 //! with the scalar path's table-driven one to a few ulp (both are within
-//! 5·10⁻¹⁶ rad of the exact angle): the values agree to about 10⁻¹³ of the
-//! table's peak, far inside f32 precision. The scalar path keeps the table,
+//! 5·10⁻¹⁶ rad of the exact angle): the values differ by that angle times
+//! the table's slope, a few 10⁻¹⁴ of the peak on 1° cells, far inside f32
+//! precision (`batch_equals_scalar` allows 10⁻¹⁰). The scalar path keeps the table,
 //! whose one division runs alongside the square root: for one direction at
 //! a time latency counts, for a batch throughput. The baked batch runs the
 //! scalar path's operations, so it gives the same bits. Every entry point is
@@ -157,8 +158,8 @@ impl Sampler {
     /// passes over all lanes: the angles (by the batch arctangent, so to a
     /// few ulp of the scalar ones), the cells, the corners and the blend.
     /// Every pass but the table reads is arithmetic only, which the compiler
-    /// packs into vector registers. A block with a direction too short or too long to square
-    /// (or not finite) goes the scalar way.
+    /// packs into vector registers. A block with a direction too short or
+    /// too long to square (or not finite) goes the scalar way.
     #[inline(always)]
     fn block_c<O>(
         &self,
