@@ -10,10 +10,16 @@ in the same order) against the 60-digit atan at 200 000 random ratios in
 
     python3 -m pip install mpmath
     python3 docs/atan_coefficients.py
+    python3 docs/atan_coefficients.py --check   # what CI runs (.ci/run)
+
+With --check it prints nothing on success and exits 1 when the constants in
+the Rust source differ from the fit or the worst error exceeds 3 ulp.
 """
 
 import math
+import pathlib
 import random
+import sys
 
 import mpmath as mp
 
@@ -50,12 +56,8 @@ def atan_ratio(n, d):
     return (math.pi / 4 if big else 0.0) + at
 
 
-print(f"// fit error {float(error):.1e}")
-print(f"const TAN_PI_8: f64 = {float(A)!r};")
-print("const ATAN_P: [f64; 11] = [")
-for v in c:
-    print(f"    {v!r},")
-print("];")
+rust = [f"const TAN_PI_8: f64 = {float(A)!r};", "const ATAN_P: [f64; 11] = ["]
+rust += [f"    {v!r}," for v in c] + ["];"]
 
 rng = random.Random(7)
 worst = 0.0
@@ -65,4 +67,19 @@ for _ in range(200_000):
     exact = mp.atan(mp.mpf(n) / mp.mpf(d))
     err = abs(float(mp.mpf(atan_ratio(n, d)) - exact)) / math.ulp(float(exact))
     worst = max(worst, err)
+
+if "--check" in sys.argv[1:]:
+    source = pathlib.Path(__file__).resolve().parent.parent / "src/geometry/atan.rs"
+    text = source.read_text(encoding="utf-8")
+    missing = [line for line in rust if line not in text.splitlines()]
+    for line in missing:
+        print(f"error: {source}: a constant differs from the fit; expected: {line.strip()}")
+    if worst > 3.0:
+        print(f"error: the reduced arctangent is off by {worst:.2f} ulp (more than 3)")
+    if missing or worst > 3.0:
+        sys.exit(1)
+    sys.exit(0)
+
+print(f"// fit error {float(error):.1e}")
+print("\n".join(rust))
 print(f"// worst error of atan(n/d), 0 <= n <= d: {worst:.2f} ulp")
