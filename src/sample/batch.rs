@@ -409,33 +409,49 @@ fn lanes_of<C: Into<f64>>(
     ]
 }
 
-/// f32 directions, one `Vec3` each.
-struct Aos32<'a>(&'a [Vec3]);
+/// A direction the caller holds whole: `Vec3` or `DVec3`, read as f64.
+trait Direction {
+    /// The coordinates in f64, one at a time (so that a block's lanes are
+    /// built coordinate by coordinate).
+    fn coord(&self, axis: usize) -> f64;
+    /// The direction in f64.
+    fn dvec3(&self) -> DVec3;
+}
 
-impl Directions for Aos32<'_> {
+impl Direction for Vec3 {
     #[inline(always)]
-    fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3] {
-        let d = block_of(self.0, b);
-        lanes_of(|k| d[k].x, |k| d[k].y, |k| d[k].z)
+    fn coord(&self, axis: usize) -> f64 {
+        f64::from(self[axis])
     }
     #[inline(always)]
-    fn at(&self, k: usize) -> DVec3 {
-        self.0[k].as_dvec3()
+    fn dvec3(&self) -> DVec3 {
+        self.as_dvec3()
     }
 }
 
-/// f64 directions, one `DVec3` each.
-struct Aos64<'a>(&'a [DVec3]);
+impl Direction for DVec3 {
+    #[inline(always)]
+    fn coord(&self, axis: usize) -> f64 {
+        self[axis]
+    }
+    #[inline(always)]
+    fn dvec3(&self) -> DVec3 {
+        *self
+    }
+}
 
-impl Directions for Aos64<'_> {
+/// Directions one `Vec3` or `DVec3` each.
+struct Aos<'a, T>(&'a [T]);
+
+impl<T: Direction> Directions for Aos<'_, T> {
     #[inline(always)]
     fn lanes(&self, b: usize) -> [[f64; EXACT_LANES]; 3] {
         let d = block_of(self.0, b);
-        lanes_of(|k| d[k].x, |k| d[k].y, |k| d[k].z)
+        lanes_of(|k| d[k].coord(0), |k| d[k].coord(1), |k| d[k].coord(2))
     }
     #[inline(always)]
     fn at(&self, k: usize) -> DVec3 {
-        self.0[k]
+        self.0[k].dvec3()
     }
 }
 
@@ -462,7 +478,7 @@ impl<T: Copy + Into<f64>> Directions for Soa<'_, T> {
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_aos(s: &Sampler, dirs: &[Vec3], out: &mut [f32]) {
-    s.run(&Aos32(dirs), out, |v| v as f32);
+    s.run(&Aos(dirs), out, |v| v as f32);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
@@ -472,7 +488,7 @@ fn exact_soa(s: &Sampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
 
 #[multiversion(targets("x86_64+avx2"))]
 fn exact_f64(s: &Sampler, dirs: &[DVec3], out: &mut [f64]) {
-    s.run(&Aos64(dirs), out, |v| v);
+    s.run(&Aos(dirs), out, |v| v);
 }
 
 /// The directions `(xs[k], ys[k], zs[k])` in f64, for the grids
