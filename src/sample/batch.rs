@@ -72,8 +72,11 @@ fn check_lengths(out: usize, inputs: &[usize]) -> Result<()> {
 
 impl Sampler {
     /// [`intensity_f32`](Self::intensity_f32) toward each of `dirs`, into
-    /// `out` (the same values); directions of any length, zero or non-finite
-    /// ones give 0. Allocates nothing.
+    /// `out` (the same values to f32 precision: type C bilinear lookups
+    /// compute their angles with the batch arctangent, a few ulp from the
+    /// scalar one, so the values differ by about 10⁻¹⁴ of the peak on 1°
+    /// cells); directions of any length, zero or non-finite ones give 0.
+    /// Allocates nothing.
     ///
     /// # Errors
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
@@ -102,7 +105,9 @@ impl Sampler {
     }
 
     /// [`intensity`](Self::intensity) toward each of `dirs`, in f64, into `out`
-    /// (the same values): the form the illuminance grids use.
+    /// (the same values to a few ulp of angle, as for
+    /// [`intensity_batch`](Self::intensity_batch)): the form the illuminance
+    /// grids use.
     ///
     /// # Errors
     /// [`Error::Argument`] when `out.len() != dirs.len()` (nothing is written).
