@@ -21,9 +21,9 @@
 //! with the scalar path's table-driven one to a few ulp (both are within
 //! 5·10⁻¹⁶ rad of the exact angle): the values differ by that angle times
 //! the table's slope, a few 10⁻¹⁴ of the peak on 1° cells, far inside f32
-//! precision (`batch_equals_scalar` allows 10⁻¹⁰). The scalar path keeps the table,
-//! whose one division runs alongside the square root: for one direction at
-//! a time latency counts, for a batch throughput. The baked batch runs the
+//! precision (`batch_equals_scalar` allows 10⁻¹⁰). The scalar path keeps
+//! the table, whose one division runs alongside the square root: for one
+//! direction at a time latency counts, for a batch throughput. The baked batch runs the
 //! scalar path's operations, so it gives the same bits. Every entry point is
 //! compiled for baseline x86-64 and for AVX2, and the `multiversion` crate
 //! picks one on the first call; Rust never fuses a multiply and an add by
@@ -173,9 +173,10 @@ impl Sampler {
         out: &mut [O],
         store: &impl Fn(f64) -> O,
     ) {
-        let normal = (0..EXACT_LANES).fold(true, |all, k| {
-            all & normal_or_above(x[k] * x[k] + y[k] * y[k] + z[k] * z[k])
-        });
+        // ρ² = x² + y², shared by the length test and the polar angle.
+        let rho2: [f64; EXACT_LANES] = std::array::from_fn(|k| x[k] * x[k] + y[k] * y[k]);
+        let normal =
+            (0..EXACT_LANES).fold(true, |all, k| all & normal_or_above(rho2[k] + z[k] * z[k]));
         if !normal {
             for (k, o) in out.iter_mut().enumerate() {
                 let d = DVec3::new(x[k], y[k], z[k]);
@@ -185,7 +186,6 @@ impl Sampler {
         }
         // Pass 1: the angles, in the batch form of the arctangent (a division
         // and a polynomial a lane, no table).
-        let rho2: [f64; EXACT_LANES] = std::array::from_fn(|k| x[k] * x[k] + y[k] * y[k]);
         let b = polar_angle_lanes(&rho2, &z.map(|z| -z));
         let a = if frame == Frame::C {
             azimuth_lanes(y, x)
