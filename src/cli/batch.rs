@@ -8,7 +8,6 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use gonio::format::csv_field;
-use rayon::prelude::*;
 
 use super::inputs;
 
@@ -444,11 +443,8 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut files = 0usize;
     while !chunk.is_empty() {
         files += chunk.len();
-        let rows: Vec<Row> = chunk
-            .par_iter()
-            .flat_map_iter(|job| rows(job, &columns))
-            .collect();
-        for r in rows {
+        let rows = inputs::map_largest_first(&chunk, |job| rows(job, &columns));
+        for r in rows.into_iter().flatten() {
             count += 1;
             if let Some(e) = &r.error {
                 refused += 1;
@@ -497,7 +493,6 @@ mod parquet {
     use std::process::ExitCode;
 
     use gonio::catalogue::{CatalogueWriter, LongTableWriter, Record};
-    use rayon::prelude::*;
 
     use super::{CHUNK, inputs};
 
@@ -598,16 +593,13 @@ mod parquet {
             for job in &chunk {
                 check_not_an_output(job, &existing)?;
             }
-            let rows: Vec<(Record, Option<gonio::Photometry>)> = chunk
-                .par_iter()
-                .map(|job| match job.problem {
-                    Some(_) => match job.read() {
-                        Err(e) => (Record::refused(job.path.display().to_string(), &e), None),
-                        Ok(p) => (Record::of(job.path.display().to_string(), &p), Some(p)),
-                    },
-                    None => Record::read_keeping(&job.path, options),
-                })
-                .collect();
+            let rows = inputs::map_largest_first(&chunk, |job| match job.problem {
+                Some(_) => match job.read() {
+                    Err(e) => (Record::refused(job.path.display().to_string(), &e), None),
+                    Ok(p) => (Record::of(job.path.display().to_string(), &p), Some(p)),
+                },
+                None => Record::read_keeping(&job.path, options),
+            });
             for (record, table) in rows {
                 if let Some(e) = &record.error {
                     refused += 1;

@@ -26,6 +26,40 @@ impl Job {
     }
 }
 
+/// `work` applied to every job on the rayon pool, the results in job order.
+///
+/// The largest files are handed out first, each thread taking the next one
+/// as it finishes (longest processing time first): one large file met late
+/// in input order would otherwise run alone after everything else is done.
+/// In a 176-file corpus a single 1.2 MB table is a quarter of the work.
+pub(crate) fn map_largest_first<T: Send>(jobs: &[Job], work: impl Fn(&Job) -> T + Sync) -> Vec<T> {
+    let size = |job: &Job| {
+        job.problem
+            .is_none()
+            .then(|| std::fs::metadata(&job.path).ok())
+            .flatten()
+            .map_or(0, |m| m.len())
+    };
+    let mut order: Vec<(u64, usize)> = jobs.iter().map(size).zip(0..).collect();
+    // Largest first; equal sizes in input order (a stable order for any rerun).
+    order.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done: Vec<Vec<(usize, T)>> = rayon::broadcast(|_| {
+        let mut mine = Vec::new();
+        while let Some(&(_, i)) = order.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+        {
+            mine.push((i, work(&jobs[i])));
+        }
+        mine
+    });
+    let mut slots: Vec<Option<T>> = std::iter::repeat_with(|| None).take(jobs.len()).collect();
+    for (i, result) in done.into_iter().flatten() {
+        slots[i] = Some(result);
+    }
+    // Every index was taken by exactly one thread.
+    slots.into_iter().flatten().collect()
+}
+
 /// Whether a file name looks photometric (.ies, .ldt, .eul, .tm33,
 /// .tm33.xml, .gldf; any case). Other `.xml` files are not searched for:
 /// folders hold many XML files that are not TM-33.
