@@ -270,10 +270,9 @@ impl Figures {
     /// beyond the beam search's).
     #[must_use]
     pub fn of(p: &Photometry) -> Figures {
-        // The hemispheres are integrated once and shared by the total, DLOR,
-        // ULOR and DFF.
-        let split = crate::metrics::flux_split(p);
-        let total = crate::metrics::total_lumens(p);
+        // One pass over the table gives the total, the hemispheres (DLOR,
+        // ULOR, DFF) and the CIE cones.
+        let (total, split, cie_flux_code) = crate::metrics::table_fluxes(p);
         let beam = crate::metrics::beam_angles(p);
         let watts = p.input_watts();
         let plane = |a: crate::metrics::PlaneAngles| PlaneBeam {
@@ -298,7 +297,7 @@ impl Figures {
             field_angle_deg: beam.map(|b| b.average_field_deg),
             beam_c0_c180: beam.map(|b| plane(b.c0_c180)),
             beam_c90_c270: beam.map(|b| plane(b.c90_c270)),
-            cie_flux_code: crate::metrics::cie_flux_code(p).map(|c| c.to_array()),
+            cie_flux_code: cie_flux_code.map(|c| c.to_array()),
         }
     }
 }
@@ -382,15 +381,15 @@ pub fn warnings_of(p: &Photometry) -> Vec<crate::error::Warning> {
     warnings
 }
 
-/// The stored angles of the largest value (the first, if several tie).
+/// The stored angles of the largest value (the first, if several tie), or
+/// `None` when no value is above 0.
 fn peak_direction(p: &Photometry) -> Option<PeakDirection> {
     let nv = p.vertical_angles().len();
-    let (index, &value) = p
-        .values()
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))?;
-    (value > 0.0).then(|| PeakDirection {
+    // The largest value (above 0, `>` orders as `total_cmp` does), then its
+    // first index.
+    let peak = p.largest_value();
+    let index = p.values().iter().position(|&v| v == peak)?;
+    (peak > 0.0).then(|| PeakDirection {
         horizontal_deg: p.horizontal_angles()[index / nv],
         vertical_deg: p.vertical_angles()[index % nv],
     })
@@ -458,5 +457,47 @@ mod tests {
         assert_eq!(f.lor, s.lor);
         assert_eq!(f.cie_flux_code, s.cie_flux_code);
         assert_eq!(f.field_angle_deg, s.field_angle_deg);
+    }
+
+    proptest::proptest! {
+        /// The peak and its direction are those of the plain definitions
+        /// (`f64::max` over the candela; the first of the largest values by
+        /// `total_cmp`), with ties, zeros and negative values in the table.
+        #[test]
+        fn peak_is_the_first_largest_value(
+            values in proptest::collection::vec(proptest::prop_oneof![
+                proptest::strategy::Just(0.0f64),
+                proptest::strategy::Just(-0.0f64),
+                proptest::strategy::Just(7.5f64),
+                -20.0f64..20.0,
+            ], 37 * 3),
+            scale in proptest::prop_oneof![proptest::strategy::Just(1.0f64), 0.01f64..100.0],
+        ) {
+            let l = Layout::uniform(5.0, HorizontalRange::Quadrant, 45.0).unwrap();
+            let shape = synth::from_fn(&l, |_, _| 0.0).unwrap();
+            let p = Photometry::new(
+                crate::model::CandelaTable {
+                    photometric_type: shape.photometric_type(),
+                    vertical_angles: shape.vertical_angles().to_vec(),
+                    horizontal_angles: shape.horizontal_angles().to_vec(),
+                    values: values.iter().map(|v| v * scale).collect(),
+                },
+                shape.header().clone(),
+            )
+            .unwrap();
+            let want = p.candela_values().fold(0.0, f64::max);
+            proptest::prop_assert_eq!(p.max_candela(), want);
+            let first = p
+                .values()
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
+                .filter(|(_, v)| **v > 0.0)
+                .map(|(i, _)| i);
+            let nv = p.vertical_angles().len();
+            let want = first.map(|i| (p.horizontal_angles()[i / nv], p.vertical_angles()[i % nv]));
+            let got = peak_direction(&p).map(|d| (d.horizontal_deg, d.vertical_deg));
+            proptest::prop_assert_eq!(got, want);
+        }
     }
 }

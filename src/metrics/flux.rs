@@ -649,6 +649,32 @@ pub fn flux_split(p: &Photometry) -> FluxSplit {
     }
 }
 
+/// [`total_lumens`], [`flux_split`] and [`crate::metrics::cie_flux_code`] from
+/// one pass over the table, with the same values (each band's sum is the
+/// same sequence of operations whichever bands go with it).
+pub(crate) fn table_fluxes(p: &Photometry) -> (f64, FluxSplit, Option<super::CieFluxCode>) {
+    let split = |down_lumens, up_lumens| FluxSplit {
+        downward_lumens: down_lumens,
+        upward_lumens: up_lumens,
+    };
+    if p.photometric_type() == PhotometricType::C {
+        let [c1, c2, c3, down, up] = super::flux_code::code_bands();
+        let [all, c1, c2, c3, down, up] = integrate(p, &[Band::ALL, c1, c2, c3, down, up]);
+        let code = super::flux_code::code_of(p, [c1, c2, c3], down, up);
+        (all, split(down, up), code)
+    } else {
+        let [all, down, up] = integrate(
+            p,
+            &[
+                Band::ALL,
+                Band::new(f64::NEG_INFINITY, 90.0),
+                Band::new(90.0, f64::INFINITY),
+            ],
+        );
+        (all, split(down, up), None)
+    }
+}
+
 /// LOR: luminaire flux / rated lamp flux; `None` for absolute photometry (or
 /// lamp lumens ≤ 0).
 #[must_use]
@@ -1381,6 +1407,25 @@ mod tests {
                 prop_assert!(s.downward_lumens >= 0.0 && s.upward_lumens >= 0.0, "{:?}", s);
             }
 
+
+            #[test]
+            fn one_pass_gives_the_bits_of_each_figure(
+                (v, h, vals) in table(),
+                ty in prop_oneof![Just(PhotometricType::C), Just(PhotometricType::B), Just(PhotometricType::A)],
+            ) {
+                let v = if ty == PhotometricType::C { v } else { shifted(&v, -90.0) };
+                let p = Photometry::new(
+     CandelaTable { photometric_type: ty, vertical_angles: v, horizontal_angles: h, values: vals },
+     photometry(vec![0.0], vec![0.0], vec![0.0]).header().clone(),
+    ).unwrap();
+                let (total, split, code) = table_fluxes(&p);
+                prop_assert_eq!(total.to_bits(), total_lumens(&p).to_bits());
+                let want = flux_split(&p);
+                prop_assert_eq!(split.downward_lumens.to_bits(), want.downward_lumens.to_bits());
+                prop_assert_eq!(split.upward_lumens.to_bits(), want.upward_lumens.to_bits());
+                let bits = |c: Option<crate::metrics::CieFluxCode>| c.map(|c| c.to_array().map(f64::to_bits));
+                prop_assert_eq!(bits(code), bits(crate::metrics::cie_flux_code(&p)));
+            }
 
             #[test]
             fn invariant_under_quadrant_expansion((v, h, vals) in table()) {

@@ -63,15 +63,26 @@ pub fn cie_flux_code(p: &Photometry) -> Option<CieFluxCode> {
     if p.photometric_type() != PhotometricType::C {
         return None;
     }
+    let [c1, c2, c3, down, up] = integrate(p, &code_bands());
+    code_of(p, [c1, c2, c3], down, up)
+}
+
+/// The bands of the code: the three cones, then the lower and the upper
+/// hemisphere (those of [`crate::metrics::flux_split`]).
+pub(crate) fn code_bands() -> [Band; 5] {
     let [a1, a2, a3] = cone_half_angles_deg();
-    let bands = [
+    [
         Band::new(f64::NEG_INFINITY, a1),
         Band::new(f64::NEG_INFINITY, a2),
         Band::new(f64::NEG_INFINITY, a3),
         Band::new(f64::NEG_INFINITY, 90.0),
         Band::new(90.0, f64::INFINITY),
-    ];
-    let [c1, c2, c3, down, up] = integrate(p, &bands);
+    ]
+}
+
+/// The code of a type C table from the flux of its cones and hemispheres.
+pub(crate) fn code_of(p: &Photometry, cones: [f64; 3], down: f64, up: f64) -> Option<CieFluxCode> {
+    let [c1, c2, c3] = cones;
     if down <= 0.0 {
         return None;
     }

@@ -15,7 +15,7 @@ mod zonal_cavity;
 pub use beam::{
     BEAM_FRACTION, BeamAngles, FIELD_FRACTION, PlaneAngles, angles_in_plane, beam_angles,
 };
-pub(crate) use flux::{Band, integrate, ratio};
+pub(crate) use flux::{Band, integrate, ratio, table_fluxes};
 pub use flux::{
     FluxSplit, LDT_RATIO_TOLERANCE_POINTS, ZONAL_INTERPOLANT_TOLERANCE, check_ldt_ratios, dlor,
     downward_fraction, flux_split, lor, table_warnings, total_lumens, ulor,

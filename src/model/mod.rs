@@ -447,7 +447,34 @@ impl Photometry {
     /// The largest absolute candela value stored (0 for an all-dark table).
     #[must_use]
     pub fn max_candela(&self) -> f64 {
-        self.candela_values().fold(0.0, f64::max)
+        // Rounding is monotonic: the largest product is the largest value
+        // times the (positive) scale.
+        let scale = self.candela_scale();
+        if scale > 0.0 {
+            self.largest_value() * scale
+        } else {
+            self.candela_values().fold(0.0, f64::max)
+        }
+    }
+
+    /// The largest stored value, or 0 when none is above 0.
+    pub(crate) fn largest_value(&self) -> f64 {
+        // Four running maxima by select (the values are finite), so that
+        // the loop vectorises; `f64::max` and one running maximum do not.
+        let mut lanes = [0.0f64; 4];
+        let mut chunks = self.values.chunks_exact(4);
+        for c in &mut chunks {
+            for (m, &v) in lanes.iter_mut().zip(c) {
+                *m = if v > *m { v } else { *m };
+            }
+        }
+        let mut m = lanes
+            .into_iter()
+            .fold(0.0, |m, v| if v > m { v } else { m });
+        for &v in chunks.remainder() {
+            m = if v > m { v } else { m };
+        }
+        m
     }
 
     /// The symmetry implied by the stored horizontal angles.
