@@ -121,7 +121,7 @@ fn leading_digits(word: u64) -> usize {
     ((above | below) & HIGH).trailing_zeros() as usize / 8
 }
 
-/// The value of the first `k` (< 8) ASCII digits of `word`, by the
+/// The value of the first `k` (≤ 8) ASCII digits of `word`, by the
 /// eight-digit SWAR reduction (pairs, then quads, then the whole).
 #[inline(always)]
 fn digits_value(word: u64, k: usize) -> u64 {
@@ -141,10 +141,10 @@ fn digits_value(word: u64, k: usize) -> u64 {
 const POW10_U64: [u64; 8] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000];
 
 /// A word-at-a-time [`plain_decimal`] for the common case: at most 7 integer
-/// and 7 fraction digits with at least 8 bytes after each part's start.
-/// Returns the value and the index where it ends, or `None` to let the
-/// byte-wise path decide. At most 14 digits, so the mantissa is below 2⁵³
-/// and the division is Clinger's exact fast path.
+/// and 15 fraction digits, 15 in all, with at least 8 bytes after each
+/// word's start. Returns the value and the index where it ends, or `None` to
+/// let the byte-wise path decide. At most 15 digits, so the mantissa is
+/// below 2⁵³ and the division is Clinger's exact fast path.
 #[inline(always)]
 fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
     let (negative, start) = match bytes.first() {
@@ -180,9 +180,20 @@ fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
         let frac_word = load8(bytes, end + 1)?;
         frac_digits = leading_digits(frac_word);
         if frac_digits == 8 {
-            return None;
+            // A long fraction (`1248.38678157`, as some exporters write
+            // every value): the next word too, while the digits number at
+            // most 15 (so m < 10¹⁵ < 2⁵³).
+            let more_word = load8(bytes, end + 9)?;
+            let more = leading_digits(more_word);
+            if more == 8 || int_digits + 8 + more > 15 {
+                return None;
+            }
+            mantissa = (mantissa * 100_000_000 + digits_value(frac_word, 8)) * POW10_U64[more]
+                + digits_value(more_word, more);
+            frac_digits = 8 + more;
+        } else {
+            mantissa = mantissa * POW10_U64[frac_digits] + digits_value(frac_word, frac_digits);
         }
-        mantissa = mantissa * POW10_U64[frac_digits] + digits_value(frac_word, frac_digits);
         end += 1 + frac_digits;
     }
     if int_digits + frac_digits == 0 {
@@ -779,8 +790,10 @@ mod tests {
         }
 
         #[test]
-        fn swar_matches_std(int in 0u64..100_000_000, frac in 0u64..100_000_000, k in 0usize..9, tail in "[ ,\n]{0,9}") {
-            let f = format!("{frac:08}");
+        fn swar_matches_std(int in 0u64..100_000_000, frac in 0u64..1_000_000_000_000_000, k in 0usize..16, tail in "[ ,\n]{0,9}") {
+            // Fractions of up to 15 digits: the one-word, the two-word and
+            // (past 15 digits in all) the byte-wise paths.
+            let f = format!("{frac:015}");
             let s = format!("{int}.{}{tail}", &f[..k]);
             let token = s.trim_end_matches([' ', ',', '\n']);
             let mut sc = Scanner::new(s.as_bytes(), 1);
