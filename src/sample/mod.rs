@@ -504,6 +504,23 @@ impl Expansion {
     }
 }
 
+/// Σⱼ column[j]·w[j] for each column of the `a`-major `values`, in order:
+/// each sum added as `Sum` adds (in order, from -0.0), so the same bits, but
+/// four columns at a time, so that four addition chains overlap.
+fn column_sums<'v>(values: &'v [f64], w: &'v [f64]) -> impl Iterator<Item = f64> + 'v {
+    let n = w.len().max(1);
+    values.chunks(4 * n).flat_map(move |group| {
+        let mut sums = [-0.0f64; 4];
+        let columns = group.len() / n;
+        for (j, wj) in w.iter().enumerate() {
+            for (c, sum) in sums.iter_mut().enumerate().take(columns) {
+                *sum += group[c * n + j] * wj;
+            }
+        }
+        sums.into_iter().take(columns)
+    })
+}
+
 /// The full table's value at the nodes from `sa` (plane) and `sb` (angle),
 /// from the stored candela `cd`: finite and ≥ 0.
 #[inline(always)]
@@ -572,11 +589,37 @@ impl Sampler {
         // A column that is a copy of one stored plane (the symmetry folds
         // make up to five of each) has the same values, so the same sum.
         let mut copies: Vec<Option<f64>> = vec![None; p.horizontal_angles().len()];
+        let plain = |s: &Src| s.i0 == s.i1 && s.t.to_bits() == 0;
+        if x.b_src.iter().all(|(_, sb)| plain(sb)) {
+            // At plain nodes `expanded` is the stored value itself (times
+            // 1, plus 0 times a copy), so a stored plane's sum is a dot
+            // product. Four planes at a time: each sum is still added in
+            // order (the same bits, from -0.0 as `Sum` starts), but the four
+            // chains overlap instead of waiting on one addition each.
+            let mut seen = vec![false; copies.len()];
+            let mut planes: Vec<usize> = Vec::new();
+            for (_, sa) in &x.a_src {
+                if plain(sa) && !std::mem::replace(&mut seen[sa.i0], true) {
+                    planes.push(sa.i0);
+                }
+            }
+            for group in planes.chunks(4) {
+                let mut sums = [-0.0f64; 4];
+                for ((_, sb), w) in x.b_src.iter().zip(&wb) {
+                    for (sum, &h) in sums.iter_mut().zip(group) {
+                        *sum += cd(h, sb.i0) * w;
+                    }
+                }
+                for (&h, sum) in group.iter().zip(sums) {
+                    copies[h] = Some(sum);
+                }
+            }
+        }
         x.a_src
             .iter()
             .zip(&wa)
             .map(|((_, sa), wa)| {
-                let plain = sa.i0 == sa.i1 && sa.t.to_bits() == 0;
+                let plain = plain(sa);
                 let known = if plain { copies[sa.i0] } else { None };
                 let sum = known.unwrap_or_else(|| {
                     let sum = x
@@ -609,10 +652,9 @@ impl Sampler {
             integration_weights(&b.nodes, b.kernel),
         );
         let nb = b.len();
-        let flux = values
-            .chunks_exact(nb)
+        let flux = column_sums(&values, &wb)
             .zip(&wa)
-            .map(|(col, wa)| wa * col.iter().zip(&wb).map(|(v, w)| v * w).sum::<f64>())
+            .map(|(sum, wa)| wa * sum)
             .sum::<f64>();
         let b_slopes = match interpolation {
             Interpolation::Bilinear => Vec::new(),

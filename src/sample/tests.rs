@@ -741,4 +741,24 @@ proptest! {
         let want = Sampler::new(&p).total_lumens_interpolant();
         prop_assert_eq!(Sampler::interpolant_flux_of(&p).to_bits(), want.to_bits());
     }
+
+    /// Four columns at a time give each column's `Sum` bit for bit (zeros
+    /// of either sign included, and a last group of 1 to 3 columns).
+    #[test]
+    fn column_sums_are_the_plain_sums(
+        (w, values) in (1usize..40, 1usize..11).prop_flat_map(|(nb, na)| {
+            let value = prop_oneof![Just(0.0f64), Just(-0.0f64), -1e3f64..1e6];
+            (
+                prop::collection::vec(value.clone(), nb),
+                prop::collection::vec(value, nb * na),
+            )
+        }),
+    ) {
+        let want: Vec<u64> = values
+            .chunks_exact(w.len())
+            .map(|col| col.iter().zip(&w).map(|(v, w)| v * w).sum::<f64>().to_bits())
+            .collect();
+        let got: Vec<u64> = column_sums(&values, &w).map(f64::to_bits).collect();
+        prop_assert_eq!(got, want);
+    }
 }
