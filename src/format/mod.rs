@@ -38,7 +38,7 @@ pub(crate) fn check_absolute_candela(
     scale: f64,
 ) -> Result<(), crate::error::ParseErrorKind> {
     use crate::error::ParseErrorKind;
-    let peak = values.iter().copied().fold(0.0f64, |m, v| m.max(v.abs()));
+    let peak = crate::model::largest_magnitude(values);
     let cd = peak * scale;
     if !scale.is_finite() || !cd.is_finite() {
         return Err(ParseErrorKind::NotFinite {

@@ -319,7 +319,12 @@ impl Photometry {
                 found: values.len(),
             }));
         }
-        if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
+        if !all_finite(&values) {
+            let bad = values
+                .iter()
+                .find(|v| !v.is_finite())
+                .copied()
+                .unwrap_or(f64::NAN);
             return Err(Error::Table(ParseErrorKind::NotFinite {
                 what: "candela value",
                 found: bad.to_string(),
@@ -741,7 +746,7 @@ pub(crate) fn check_candela_scale(header: &Header, values: &[f64]) -> Result<(),
             "candela scale ({factors}) is {scale}: it must be finite and not negative"
         ));
     }
-    let peak = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let peak = largest_magnitude(values);
     let cd = peak * scale;
     if cd.is_nan() || cd > MAX_CANDELA {
         return Err(format!(
@@ -749,6 +754,37 @@ pub(crate) fn check_candela_scale(header: &Header, values: &[f64]) -> Result<(),
         ));
     }
     Ok(())
+}
+
+/// The largest |v| of `values` (0 for none), ignoring NaN as `f64::max`
+/// does: the same value as `fold(0.0, |m, v| m.max(v.abs()))`, by four
+/// running maxima that the compiler vectorises.
+pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
+    // `v > m` is false for a NaN, so a NaN never replaces a maximum.
+    let step = |m: f64, v: f64| if v.abs() > m { v.abs() } else { m };
+    let mut lanes = [0.0f64; 4];
+    let mut chunks = values.chunks_exact(4);
+    for c in &mut chunks {
+        for (m, &v) in lanes.iter_mut().zip(c) {
+            *m = step(*m, v);
+        }
+    }
+    let m = lanes.into_iter().fold(0.0, step);
+    chunks.remainder().iter().fold(m, |m, &v| step(m, v))
+}
+
+/// Whether every value is finite, in one pass without an early exit (the
+/// compiler vectorises it): v − v is 0 for a finite v and NaN otherwise.
+fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let mut chunks = values.chunks_exact(4);
+    for c in &mut chunks {
+        for (acc, &v) in lanes.iter_mut().zip(c) {
+            *acc += v - v;
+        }
+    }
+    let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    (lanes.iter().sum::<f64>() + rest) == 0.0
 }
 
 fn check_angles(what: &'static str, angles: &[f64]) -> Result<()> {
@@ -791,6 +827,23 @@ fn check_angles(what: &'static str, angles: &[f64]) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// The lane-wise scans give the plain folds' answers on any values,
+        /// NaN, infinities and zeros of either sign included.
+        #[test]
+        fn scans_match_the_plain_folds(values in proptest::collection::vec(proptest::prop_oneof![
+            proptest::num::f64::ANY,
+            proptest::strategy::Just(-0.0f64),
+            proptest::strategy::Just(f64::NAN),
+            proptest::strategy::Just(f64::INFINITY),
+            -1e3f64..1e3,
+        ], 0..23)) {
+            let want = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            proptest::prop_assert_eq!(largest_magnitude(&values).to_bits(), want.to_bits());
+            proptest::prop_assert_eq!(all_finite(&values), values.iter().all(|v| v.is_finite()));
+        }
+    }
 
     fn ies_header(version: IesVersion) -> IesHeader {
         IesHeader {
