@@ -443,23 +443,36 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut files = 0usize;
     while !chunk.is_empty() {
         files += chunk.len();
-        let rows = inputs::map_largest_first(&chunk, |job| rows(job, &columns));
-        for r in rows.into_iter().flatten() {
-            count += 1;
-            if let Some(e) = &r.error {
-                refused += 1;
-                first_error.get_or_insert_with(|| e.clone());
-            }
-            match format {
-                super::OutputFormat::Csv => write_csv_row(&mut out, &r)?,
-                super::OutputFormat::Json => {
-                    if !first {
-                        write!(out, ",")?;
+        // Rows are formatted where they are computed, on the pool (the
+        // decimals of 16 columns take microseconds a row); only their bytes
+        // are written here.
+        let rows = inputs::map_largest_first(&chunk, |job| {
+            rows(job, &columns)
+                .into_iter()
+                .map(|r| {
+                    let mut text = Vec::new();
+                    match format {
+                        super::OutputFormat::Csv => write_csv_row(&mut text, &r),
+                        super::OutputFormat::Json => write_json_row(&mut text, &columns, &r),
                     }
-                    writeln!(out)?;
-                    write_json_row(&mut out, &columns, &r)?;
-                }
+                    .map(|()| (r.error, text))
+                })
+                .collect::<Vec<_>>()
+        });
+        for row in rows.into_iter().flatten() {
+            let (error, text) = row?;
+            count += 1;
+            if let Some(e) = error {
+                refused += 1;
+                first_error.get_or_insert(e);
             }
+            if matches!(format, super::OutputFormat::Json) {
+                if !first {
+                    write!(out, ",")?;
+                }
+                writeln!(out)?;
+            }
+            out.write_all(&text)?;
             first = false;
         }
         out.flush()?;
