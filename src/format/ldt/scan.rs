@@ -203,9 +203,13 @@ impl<'a> Tokens<'a> {
     /// The next token read as a number: `Ok` with the value when it is a
     /// plain decimal (tokenized and converted in one pass), else `Err` with
     /// the token for [`parse_number`] and error reporting. `None` at the end.
-    #[inline]
+    ///
+    /// The table loop's path: inlined, and without the position of
+    /// [`next_plain_number_at`](Self::next_plain_number_at) (the token of a
+    /// refusal carries its own).
+    #[inline(always)]
     pub(super) fn next_plain_number(&mut self) -> Option<Result<f64, Token<'a>>> {
-        self.next_plain_number_at().map(|(number, _, _)| number)
+        self.skip_space().then(|| self.plain_number_here())
     }
 
     /// [`next_plain_number`](Self::next_plain_number) with the 1-based line
@@ -219,6 +223,13 @@ impl<'a> Tokens<'a> {
             self.line,
             u32::try_from(self.pos - self.line_start + 1).unwrap_or(u32::MAX),
         );
+        Some((self.plain_number_here(), line, column))
+    }
+
+    /// The token at the cursor (on a non-space byte) as a plain decimal, or
+    /// the token itself when it is anything else.
+    #[inline(always)]
+    fn plain_number_here(&mut self) -> Result<f64, Token<'a>> {
         // Tokenized and converted in one pass by the shared plain-decimal
         // scanner (which reads the rest of the input a word at a time, so
         // short tokens take its fast path too); a comma does not end an
@@ -228,10 +239,10 @@ impl<'a> Tokens<'a> {
         if let Some((value, len)) = crate::format::lex::decimal_prefix(rest) {
             if rest.get(len).is_none_or(|&b| is_space(b)) {
                 self.pos += len;
-                return Some((Ok(value), line, column));
+                return Ok(value);
             }
         }
-        Some((Err(self.take_token()), line, column))
+        Err(self.take_token())
     }
 }
 
