@@ -50,6 +50,15 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    // Every figure of the table a data sheet prints (total, LOR, DLOR/ULOR,
+    // DFF, beam and field angles, CIE flux code, peak and its direction),
+    // without the ratings that need a sampler.
+    g.bench_function("parse + Figures::of", |b| {
+        b.iter(|| {
+            let p = ldt::parse(black_box(&bytes)).expect("parses");
+            gonio::summary::Figures::of(&p)
+        })
+    });
     g.bench_function("parse + Summary::of", |b| {
         b.iter(|| {
             let p = ldt::parse(black_box(&bytes)).expect("parses");
