@@ -774,16 +774,16 @@ pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
 }
 
 /// Whether every value is finite, in one pass without an early exit (the
-/// compiler vectorises it): v − v is 0 for a finite v and NaN otherwise.
+/// compiler vectorises it): v × 0 is ±0 for a finite v and NaN otherwise.
 fn all_finite(values: &[f64]) -> bool {
     let mut lanes = [0.0f64; 4];
     let mut chunks = values.chunks_exact(4);
     for c in &mut chunks {
         for (acc, &v) in lanes.iter_mut().zip(c) {
-            *acc += v - v;
+            *acc += v * 0.0;
         }
     }
-    let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    let rest: f64 = chunks.remainder().iter().map(|v| v * 0.0).sum();
     (lanes.iter().sum::<f64>() + rest) == 0.0
 }
 
