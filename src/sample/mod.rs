@@ -591,11 +591,12 @@ impl Sampler {
         let mut copies: Vec<Option<f64>> = vec![None; p.horizontal_angles().len()];
         let plain = |s: &Src| s.i0 == s.i1 && s.t.to_bits() == 0;
         if x.b_src.iter().all(|(_, sb)| plain(sb)) {
-            // At plain nodes `expanded` is the stored value itself (times
-            // 1, plus 0 times a copy), so a stored plane's sum is a dot
-            // product. Four planes at a time: each sum is still added in
-            // order (the same bits, from -0.0 as `Sum` starts), but the four
-            // chains overlap instead of waiting on one addition each.
+            // At plain nodes `expanded` reads one stored value c: (1 − 0)·c
+            // + 0·c is c for every finite c (a zero keeps its sign), so it
+            // returns c.max(0.0) and a stored plane's sum is a dot product. Four planes at a time: each sum is still the same
+            // terms added in order (the same bits, from -0.0 as `Sum`
+            // starts), but the four chains overlap instead of waiting on one
+            // addition each.
             let mut seen = vec![false; copies.len()];
             let mut planes: Vec<usize> = Vec::new();
             for (_, sa) in &x.a_src {
@@ -607,7 +608,7 @@ impl Sampler {
                 let mut sums = [-0.0f64; 4];
                 for ((_, sb), w) in x.b_src.iter().zip(&wb) {
                     for (sum, &h) in sums.iter_mut().zip(group) {
-                        *sum += cd(h, sb.i0) * w;
+                        *sum += cd(h, sb.i0).max(0.0) * w;
                     }
                 }
                 for (&h, sum) in group.iter().zip(sums) {

@@ -733,6 +733,24 @@ fn batch_refuses_mismatched_lengths_and_writes_nothing() {
     s.intensity_batch(&[], &mut []).unwrap();
 }
 
+/// Negative zeros and negative values (read as 0) take the check's dot
+/// product path and still give the sampler's bits, dark tables included.
+#[test]
+fn interpolant_flux_of_keeps_the_samplers_bits_on_signed_zeros() {
+    let planes = vec![0.0, 90.0, 180.0, 270.0, 360.0];
+    let gamma: Vec<f64> = (0..=18).map(|k| 10.0 * f64::from(k)).collect();
+    let cases: [fn(f64, f64) -> f64; 3] = [
+        |_, _| -0.0,
+        |c, g| if (c + g) % 20.0 == 0.0 { -0.0 } else { -1.0 },
+        |c, g| if g < 90.0 { 100.0 + c } else { -0.0 },
+    ];
+    for f in cases {
+        let p = type_c(planes.clone(), gamma.clone(), f);
+        let want = Sampler::new(&p).total_lumens_interpolant();
+        assert_eq!(Sampler::interpolant_flux_of(&p).to_bits(), want.to_bits());
+    }
+}
+
 proptest! {
     /// The readers' coarse-grid check sums the same values in the same order
     /// as the sampler: the same flux, bit for bit, in every layout and type.
