@@ -464,22 +464,7 @@ impl Photometry {
 
     /// The largest stored value, or 0 when none is above 0.
     pub(crate) fn largest_value(&self) -> f64 {
-        // Four running maxima by select (the values are finite), so that
-        // the loop vectorises; `f64::max` and one running maximum do not.
-        let mut lanes = [0.0f64; 4];
-        let mut chunks = self.values.chunks_exact(4);
-        for c in &mut chunks {
-            for (m, &v) in lanes.iter_mut().zip(c) {
-                *m = if v > *m { v } else { *m };
-            }
-        }
-        let mut m = lanes
-            .into_iter()
-            .fold(0.0, |m, v| if v > m { v } else { m });
-        for &v in chunks.remainder() {
-            m = if v > m { v } else { m };
-        }
-        m
+        largest_of(&self.values, |v| v)
     }
 
     /// The symmetry implied by the stored horizontal angles.
@@ -757,20 +742,27 @@ pub(crate) fn check_candela_scale(header: &Header, values: &[f64]) -> Result<(),
 }
 
 /// The largest |v| of `values` (0 for none), ignoring NaN as `f64::max`
-/// does: the same value as `fold(0.0, |m, v| m.max(v.abs()))`, by four
-/// running maxima that the compiler vectorises.
+/// does: the same value as `fold(0.0, |m, v| m.max(v.abs()))`.
 pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
-    // `v > m` is false for a NaN, so a NaN never replaces a maximum.
-    let step = |m: f64, v: f64| if v.abs() > m { v.abs() } else { m };
+    largest_of(values, f64::abs)
+}
+
+/// The largest `key(v)` of `values`, or 0 when none is above 0, by four
+/// running maxima by select, which the compiler vectorises (`f64::max` and
+/// one running maximum do not). `k > m` is false for a NaN, so a NaN never
+/// replaces a maximum, as with `f64::max`.
+#[inline(always)]
+fn largest_of(values: &[f64], key: impl Fn(f64) -> f64) -> f64 {
+    let larger = |m: f64, k: f64| if k > m { k } else { m };
     let mut lanes = [0.0f64; 4];
     let mut chunks = values.chunks_exact(4);
     for c in &mut chunks {
         for (m, &v) in lanes.iter_mut().zip(c) {
-            *m = step(*m, v);
+            *m = larger(*m, key(v));
         }
     }
-    let m = lanes.into_iter().fold(0.0, step);
-    chunks.remainder().iter().fold(m, |m, &v| step(m, v))
+    let m = lanes.into_iter().fold(0.0, larger);
+    chunks.remainder().iter().fold(m, |m, &v| larger(m, key(v)))
 }
 
 /// Whether every value is finite, in one pass without an early exit (the
