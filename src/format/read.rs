@@ -143,7 +143,11 @@ pub fn read_file_capped(path: &Path, limit: u64) -> Result<Vec<u8>> {
             limit_bytes: limit,
         });
     }
-    let mut bytes = Vec::new();
+    // Sized from the metadata: `Take` gives `read_to_end` no size hint, so an
+    // empty vector would grow by doubling (a dozen reallocations and copies
+    // for a 1 MB table). One spare byte lets the end-of-file read need no growth.
+    let expected = usize::try_from(meta.len()).unwrap_or(0);
+    let mut bytes = Vec::with_capacity(expected.saturating_add(1));
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(io)?;
