@@ -363,9 +363,10 @@ fn read_numbers(
         .map_err(|kind| located(angles_line, kind))?;
 
     let total = nv * nh;
-    let mut values = Vec::with_capacity(total);
-    let mut negative = 0usize;
-    while values.len() < total {
+    // Filled in place (no capacity test a value, as `push` makes); the zeros
+    // come from the allocator's zeroed pages.
+    let mut values = vec![0.0; total];
+    for (found, slot) in values.iter_mut().enumerate() {
         let line = s.line();
         let Some(v) = s.next_number("candela value") else {
             return Err(located(
@@ -373,14 +374,15 @@ fn read_numbers(
                 ParseErrorKind::CountMismatch {
                     what: "candela values (the file ends early)",
                     expected: total,
-                    found: values.len(),
+                    found,
                 },
             ));
         };
-        let v = v?;
-        negative += usize::from(v < 0.0);
-        values.push(v);
+        *slot = v?;
     }
+    // Counted after the loop, in a pass the compiler vectorises, rather than
+    // one compare and add per value inside the scanner's loop.
+    let negative = values.iter().filter(|v| **v < 0.0).count();
     if negative > 0 {
         warnings.push(Warning::general(
             WarningCode::NegativeCandela,
