@@ -164,8 +164,23 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         }
     };
 
+    let only_all = bands.iter().all(Band::is_all);
+    // Type C: each band's first angle ≥ lo and first > hi, for `c_band_weights`.
+    let edges = bands.map(|band| {
+        if band.is_all() || ty != PhotometricType::C {
+            (0, nv)
+        } else {
+            (
+                v.partition_point(|&x| x < band.lo_deg),
+                v.partition_point(|&x| x <= band.hi_deg),
+            )
+        }
+    });
     let mut total = [0.0; Z];
     let mut weights = [[0.0f64; CHUNK]; Z];
+    // Type C: the whole sphere's weights of the chunk, for the other bands
+    // (not even zeroed when every band is the whole sphere).
+    let mut all_row = (ty == PhotometricType::C && !only_all).then_some([0.0f64; CHUNK]);
     let mut cosines = [0.0f64; CHUNK + 2];
     let mut start = 0;
     while start < nv {
@@ -182,9 +197,23 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         // The index range of non-zero weights per band, so that narrow zones
         // cost only their own width.
         let mut live = [(0usize, 0usize); Z];
-        for ((row, band), live) in weights.iter_mut().zip(bands).zip(&mut live) {
-            if ty == PhotometricType::C && band.is_all() {
-                *live = all_weights(&cosines[..len + 2], start, nv, &mut row[..len]);
+        // Type C: the whole sphere's weights of this chunk, once; every band
+        // takes them where it holds both intervals next to an angle.
+        if let Some(all_row) = &mut all_row {
+            all_weights(&cosines[..len + 2], start, nv, &mut all_row[..len]);
+        }
+        for (((row, band), live), &edges) in
+            weights.iter_mut().zip(bands).zip(&mut live).zip(&edges)
+        {
+            if ty == PhotometricType::C {
+                // `all_row` is `None` only when every band is the whole sphere.
+                *live = match (&all_row, band.is_all()) {
+                    (Some(all_row), false) => {
+                        let all = &all_row[..len];
+                        c_band_weights(band, edges, v, &cos_at, start, all, &mut row[..len])
+                    }
+                    _ => all_weights(&cosines[..len + 2], start, nv, &mut row[..len]),
+                };
                 continue;
             }
             let (mut lo, mut hi) = (len, 0);
@@ -298,6 +327,58 @@ fn all_weights(cosines: &[f64], start: usize, nv: usize, row: &mut [f64]) -> (us
         row.iter().rposition(|&e| e != 0.0),
     ) {
         (Some(lo), Some(hi)) => (lo, hi + 1),
+        _ => (0, 0),
+    }
+}
+
+/// The type C weights of `band` for the angles `start..start + row.len()`
+/// of `v` and the range of non-zero ones: what the general loop of
+/// [`integrate`] computes, with the same bits, but with its clipping tests
+/// only for the few angles next to the band's edges. An angle both of whose
+/// intervals lie outside the band weighs 0; one both of whose intervals lie
+/// inside weighs what it does for the whole sphere (`all`, from
+/// [`all_weights`]: the same operations). With `a` the first angle ≥ lo and
+/// `b` the first > hi (`edges`), interval m = [v_m, v_m+1] lies inside for
+/// a ≤ m ≤ b − 2 and outside for m + 1 < a or m ≥ b, so angles up to a − 2
+/// and from b + 1 on weigh 0 and angles a + 1 ..= b − 2 take `all`.
+fn c_band_weights(
+    band: &Band,
+    (a, b): (usize, usize),
+    v: &[f64],
+    cos_at: &impl Fn(usize) -> f64,
+    start: usize,
+    all: &[f64],
+    row: &mut [f64],
+) -> (usize, usize) {
+    let (nv, len) = (v.len(), row.len());
+    // Angle k as an index into the chunk, clamped to it.
+    let local = |k: usize| k.saturating_sub(start).min(len);
+    // Non-zero weights only in g0..g1; the whole sphere's in w0..w1 (empty
+    // when the band holds no interval whole).
+    let (g0, g1) = (local(a.saturating_sub(1)), local(b + 1));
+    let (w0, w1) = (local(a + 1), local(b.saturating_sub(1)));
+    let (w0, w1) = if w0 < w1 { (w0, w1) } else { (g1, g1) };
+    row[..g0].fill(0.0);
+    row[g1..].fill(0.0);
+    row[w0..w1].copy_from_slice(&all[w0..w1]);
+    for i in (g0..w0).chain(w1..g1) {
+        // As the general loop (type C: no mirrored gap, factor 1).
+        let k = start + i;
+        let mut e = 0.0;
+        if k > 0 {
+            e += band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1;
+        }
+        if k + 1 < nv {
+            e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
+        }
+        row[i] = e;
+    }
+    let span = &row[g0..g1];
+    match (
+        span.iter().position(|&e| e != 0.0),
+        span.iter().rposition(|&e| e != 0.0),
+    ) {
+        (Some(lo), Some(hi)) => (g0 + lo, g0 + hi + 1),
         _ => (0, 0),
     }
 }
@@ -1295,6 +1376,75 @@ mod tests {
             }
         }
         (vv, hh, out)
+    }
+
+    proptest! {
+        /// A band's type C weights by edges (`c_band_weights`) are the bits of
+        /// the general clipped loop for every angle of a chunk, with band
+        /// ends on stored angles, between them, outside the table and
+        /// infinite, on angles that leave 0–180.
+        #[test]
+        fn band_weights_by_edges_equal_the_clipped_loop(
+            steps in prop::collection::vec(0.05f64..7.0, 1..200),
+            from in -10.0f64..90.0,
+            ends in (0usize..3, 0usize..3, any::<u32>(), any::<u32>(), 0.0f64..1.0, 0.0f64..1.0),
+            start_pick in any::<u32>(),
+        ) {
+            let mut v = vec![from];
+            for s in &steps {
+                v.push(v[v.len() - 1] + s);
+            }
+            let nv = v.len();
+            let end = |kind: usize, pick: u32, frac: f64, inf: f64| match kind {
+                0 => inf,
+                1 => v[pick as usize % nv],
+                _ => v[0] - 5.0 + (v[nv - 1] - v[0] + 10.0) * frac,
+            };
+            let (lo, hi) = (
+                end(ends.0, ends.2, ends.4, f64::NEG_INFINITY),
+                end(ends.1, ends.3, ends.5, f64::INFINITY),
+            );
+            prop_assume!(lo < hi);
+            let band = Band::new(lo, hi);
+            let start = start_pick as usize % nv;
+            let len = CHUNK.min(nv - start);
+            let cos_at = |k: usize| cos_deg(v[k].clamp(0.0, 180.0));
+            // As `integrate` lays them out: cosines[i] is angle start − 1 + i.
+            let cosines: Vec<f64> = (0..len + 2)
+                .map(|i| {
+                    let k = (start + i).checked_sub(1);
+                    k.filter(|&k| k < nv).map_or(0.0, cos_at)
+                })
+                .collect();
+            let mut all = vec![0.0; len];
+            all_weights(&cosines, start, nv, &mut all);
+            let mut row = vec![0.0; len];
+            let edges = (
+                v.partition_point(|&x| x < lo),
+                v.partition_point(|&x| x <= hi),
+            );
+            let live = c_band_weights(&band, edges, &v, &cos_at, start, &all, &mut row);
+            let mut want = vec![0.0f64; len];
+            for (i, w) in want.iter_mut().enumerate() {
+                let k = start + i;
+                let mut e = 0.0;
+                if k > 0 {
+                    e += band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1;
+                }
+                if k + 1 < nv {
+                    e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
+                }
+                *w = e;
+            }
+            let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&row), bits(&want), "band {}..{} from {}", lo, hi, start);
+            let nonzero: Vec<usize> = (0..len).filter(|&i| want[i] != 0.0).collect();
+            let want_live = match (nonzero.first(), nonzero.last()) {
+                (Some(&a), Some(&b)) => (a, b + 1),
+                _ => (0, 0),
+            };
+            prop_assert_eq!(live, want_live);
+        }
     }
 
     proptest! {
