@@ -50,7 +50,9 @@
 //! The integral is a weighted sum Σⱼ wⱼ Σₖ eₖ · max(Iⱼₖ, 0): the vertical
 //! weights eₖ are computed once per call from the cosines of the vertical
 //! angles, in a fixed stack buffer (no allocation, no trigonometry per value),
-//! and the plane weights wⱼ are a few additions each.
+//! and the plane weights wⱼ are a few additions each. A band of a type C
+//! table (a hemisphere, a CIE cone, a zone) takes the whole sphere's weights
+//! inside it and 0 outside: only the angles next to its two edges are clipped.
 
 use crate::model::CandelaTable;
 use std::f64::consts::TAU;
