@@ -218,17 +218,13 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                 };
                 continue;
             }
+            // Types B and A: every angle by the clipped interval formula.
             let (mut lo, mut hi) = (len, 0);
             for (i, slot) in row[..len].iter_mut().enumerate() {
                 let k = start + i;
                 let mut e = 0.0;
                 if k > 0 {
-                    e += match ty {
-                        PhotometricType::C => {
-                            band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1
-                        }
-                        _ => band.b_interval(v[k - 1], v[k]).1,
-                    };
+                    e += band.b_interval(v[k - 1], v[k]).1;
                 } else if v_factor == 2.0 && nv > 1 && v[0] > 0.0 {
                     // A mirrored range that starts above 0 (V 1–90): the gap
                     // between −V₀ and V₀ is one more interval, both of whose
@@ -236,12 +232,7 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                     e += band.b_interval(-v[0], v[0]).0;
                 }
                 if k + 1 < nv {
-                    e += match ty {
-                        PhotometricType::C => {
-                            band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0
-                        }
-                        _ => band.b_interval(v[k], v[k + 1]).0,
-                    };
+                    e += band.b_interval(v[k], v[k + 1]).0;
                 }
                 *slot = e * v_factor;
                 if e != 0.0 {
@@ -352,7 +343,7 @@ fn c_band_weights(
     all: &[f64],
     row: &mut [f64],
 ) -> (usize, usize) {
-    let (nv, len) = (v.len(), row.len());
+    let len = row.len();
     // Angle k as an index into the chunk, clamped to it.
     let local = |k: usize| k.saturating_sub(start).min(len);
     // Non-zero weights only in g0..g1; the whole sphere's in w0..w1 (empty
@@ -364,16 +355,7 @@ fn c_band_weights(
     row[g1..].fill(0.0);
     row[w0..w1].copy_from_slice(&all[w0..w1]);
     for i in (g0..w0).chain(w1..g1) {
-        // As the general loop (type C: no mirrored gap, factor 1).
-        let k = start + i;
-        let mut e = 0.0;
-        if k > 0 {
-            e += band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1;
-        }
-        if k + 1 < nv {
-            e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
-        }
-        row[i] = e;
+        row[i] = clipped_c_weight(band, v, cos_at, start + i);
     }
     let span = &row[g0..g1];
     match (
@@ -383,6 +365,21 @@ fn c_band_weights(
         (Some(lo), Some(hi)) => (g0 + lo, g0 + hi + 1),
         _ => (0, 0),
     }
+}
+
+/// The weight of type C angle k in `band` by the clipped interval formula:
+/// the parts of its two intervals (one at either end of the table) that lie
+/// in the band, with I linear in γ across each.
+#[inline]
+fn clipped_c_weight(band: &Band, v: &[f64], cos_at: &impl Fn(usize) -> f64, k: usize) -> f64 {
+    let mut e = 0.0;
+    if k > 0 {
+        e += band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1;
+    }
+    if k + 1 < v.len() {
+        e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
+    }
+    e
 }
 
 /// cos γ for γ in [0, 180] degrees, within an ulp of libm's, without its
@@ -1426,18 +1423,8 @@ mod tests {
                 v.partition_point(|&x| x <= hi),
             );
             let live = c_band_weights(&band, edges, &v, &cos_at, start, &all, &mut row);
-            let mut want = vec![0.0f64; len];
-            for (i, w) in want.iter_mut().enumerate() {
-                let k = start + i;
-                let mut e = 0.0;
-                if k > 0 {
-                    e += band.c_interval(v[k - 1], v[k], cos_at(k - 1), cos_at(k)).1;
-                }
-                if k + 1 < nv {
-                    e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
-                }
-                *w = e;
-            }
+            let want: Vec<f64> =
+                (start..start + len).map(|k| clipped_c_weight(&band, &v, &cos_at, k)).collect();
             let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             prop_assert_eq!(bits(&row), bits(&want), "band {}..{} from {}", lo, hi, start);
             let nonzero: Vec<usize> = (0..len).filter(|&i| want[i] != 0.0).collect();
