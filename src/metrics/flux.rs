@@ -349,6 +349,9 @@ fn c_band_weights(
     // Non-zero weights only in g0..g1; the whole sphere's in w0..w1 (empty
     // when the band holds no interval whole).
     let (g0, g1) = (local(a.saturating_sub(1)), local(b + 1));
+    // Bands rise (lo < hi, so a ≤ b); kept ordered anyway, so that no band
+    // can make a slice index run backwards.
+    let g1 = g1.max(g0);
     let (w0, w1) = (local(a + 1), local(b.saturating_sub(1)));
     let (w0, w1) = if w0 < w1 { (w0, w1) } else { (g1, g1) };
     row[..g0].fill(0.0);
@@ -1075,6 +1078,28 @@ mod tests {
         // Negative above the horizontal: as if 0 there.
         let p = synth::from_fn(&l, |_, g| 100.0 * g.to_radians().cos()).unwrap();
         assert_rel(total_lumens(&p), PI * 100.0, 1e-12, "clamped");
+    }
+
+    #[test]
+    fn bands_by_edges_match_hemispheres_and_survive_a_falling_band() {
+        // 10° steps: the hemispheres of a Lambertian (I = 100 cos γ below,
+        // 0 above) are π·100 and 0, and a band that falls (no public call
+        // makes one) gives a number, not a panic.
+        let l = Layout::uniform(10.0, HorizontalRange::Single, 0.0).unwrap();
+        let p = synth::from_fn(&l, |_, g| (100.0 * g.to_radians().cos()).max(0.0)).unwrap();
+        let [down, up, falling] = integrate(
+            &p,
+            &[
+                Band::new(f64::NEG_INFINITY, 90.0),
+                Band::new(90.0, f64::INFINITY),
+                Band::new(120.0, 30.0),
+            ],
+        );
+        assert_rel(down, PI * 100.0, 1e-2, "down");
+        // cos 90° in f64 is 6·10⁻¹⁷: the stored value at 90° is not quite 0.
+        assert!(up.abs() < 1e-12, "up {up}");
+        assert_eq!(down + up, total_lumens(&p));
+        assert!(falling.is_finite());
     }
 
     fn type_b(layout: &Layout, f: impl FnMut(f64, f64) -> f64) -> Photometry {
