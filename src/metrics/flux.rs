@@ -201,9 +201,10 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         let mut live = [(0usize, 0usize); Z];
         // Type C: the whole sphere's weights of this chunk, once; every band
         // takes them where it holds both intervals next to an angle.
-        if let Some(all_row) = &mut all_row {
-            all_weights(&cosines[..len + 2], start, nv, &mut all_row[..len]);
-        }
+        let all_live = match &mut all_row {
+            Some(all_row) => all_weights(&cosines[..len + 2], start, nv, &mut all_row[..len]),
+            None => (0, 0),
+        };
         for (((row, band), live), &edges) in
             weights.iter_mut().zip(bands).zip(&mut live).zip(&edges)
         {
@@ -214,7 +215,12 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                         let all = &all_row[..len];
                         c_band_weights(band, edges, v, &cos_at, start, all, &mut row[..len])
                     }
-                    _ => all_weights(&cosines[..len + 2], start, nv, &mut row[..len]),
+                    // The whole sphere next to other bands: the row already made.
+                    (Some(all_row), true) => {
+                        row[..len].copy_from_slice(&all_row[..len]);
+                        all_live
+                    }
+                    (None, _) => all_weights(&cosines[..len + 2], start, nv, &mut row[..len]),
                 };
                 continue;
             }
@@ -325,9 +331,9 @@ fn all_weights(cosines: &[f64], start: usize, nv: usize, row: &mut [f64]) -> (us
 }
 
 /// The type C weights of `band` for the angles `start..start + row.len()`
-/// of `v` and the range of non-zero ones: what the general loop of
-/// [`integrate`] computes, with the same bits, but with its clipping tests
-/// only for the few angles next to the band's edges. An angle both of whose
+/// of `v` and the range of non-zero ones: what [`clipped_c_weight`] gives
+/// every angle, with the same bits, but with its clipping tests only for the
+/// few angles next to the band's edges. An angle both of whose
 /// intervals lie outside the band weighs 0; one both of whose intervals lie
 /// inside weighs what it does for the whole sphere (`all`, from
 /// [`all_weights`]: the same operations). With `a` the first angle ≥ lo and

@@ -593,10 +593,10 @@ impl Sampler {
         if x.b_src.iter().all(|(_, sb)| plain(sb)) {
             // At plain nodes `expanded` reads one stored value c: (1 − 0)·c
             // + 0·c is c for every finite c (a zero keeps its sign), so it
-            // returns c.max(0.0) and a stored plane's sum is a dot product. Four planes at a time: each sum is still the same
-            // terms added in order (the same bits, from -0.0 as `Sum`
-            // starts), but the four chains overlap instead of waiting on one
-            // addition each.
+            // returns c.max(0.0) and a stored plane's sum is a dot product.
+            // Four planes at a time: each sum is still the same terms added
+            // in order (the same bits, from -0.0 as `Sum` starts), but the
+            // four chains overlap instead of waiting on one addition each.
             let mut seen = vec![false; copies.len()];
             let mut planes: Vec<usize> = Vec::new();
             for (_, sa) in &x.a_src {
