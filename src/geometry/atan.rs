@@ -297,12 +297,22 @@ const ATAN_P: [f64; 11] = [
     -0.01917688711906226,
 ];
 
+/// a·b + c: one rounding when `FUSED` (a build with an FMA unit, where it is
+/// one instruction instead of two), else two, as `a * b + c` gives. The
+/// batch angles and blends take it, so the two builds differ by an ulp or so
+/// in places, and the unfused build gives the bits of the plain expressions.
+#[inline(always)]
+pub(crate) fn mul_add<const FUSED: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FUSED { a.mul_add(b, c) } else { a * b + c }
+}
+
 /// atan(n/d) for 0 ≤ n ≤ d, d > 0 (and d below 8·10³⁰⁷, so that n + d is
 /// finite), in [0, π/4]; NaN gives NaN. One division, which also does the
 /// reduction above tan(π/8) (atan(n/d) = π/4 + atan((n − d)/(n + d))), then
-/// the polynomial by Estrin's scheme (short dependency chains).
+/// the polynomial by Estrin's scheme (short dependency chains), its products
+/// and sums fused when `FUSED` ([`mul_add`]).
 #[inline(always)]
-fn atan_ratio(n: f64, d: f64) -> f64 {
+fn atan_ratio<const FUSED: bool>(n: f64, d: f64) -> f64 {
     let above = n > TAN_PI_8 * d;
     let (num, den, offset) = if above {
         (n - d, n + d, FRAC_PI_4)
@@ -314,11 +324,12 @@ fn atan_ratio(n: f64, d: f64) -> f64 {
     let (s2, c) = (s * s, &ATAN_P);
     let s4 = s2 * s2;
     let s8 = s4 * s4;
-    let q0 = (c[0] + s * c[1]) + s2 * (c[2] + s * c[3]);
-    let q1 = (c[4] + s * c[5]) + s2 * (c[6] + s * c[7]);
-    let q2 = (c[8] + s * c[9]) + s2 * c[10];
-    let p = (q0 + s4 * q1) + s8 * q2;
-    offset + (t + (t * s) * p)
+    let fma = mul_add::<FUSED>;
+    let q0 = fma(s2, fma(s, c[3], c[2]), fma(s, c[1], c[0]));
+    let q1 = fma(s2, fma(s, c[7], c[6]), fma(s, c[5], c[4]));
+    let q2 = fma(s2, c[10], fma(s, c[9], c[8]));
+    let p = fma(s8, q2, fma(s4, q1, q0));
+    offset + fma(t * s, p, t)
 }
 
 /// The offset of a half-plane angle by quadrant code (as [`OCTANT_OFFSET`]):
@@ -342,9 +353,12 @@ fn signed_offset(offset: f64, negate: bool, a: f64) -> f64 {
 
 /// [`polar_angle`] of every lane, ρ² and w by lane, in the batch form: the
 /// same angle to a few ulp (not the same bits), with a square root and one
-/// division a lane.
+/// division a lane; `FUSED` as for [`mul_add`].
 #[inline(always)]
-pub(crate) fn polar_angle_lanes<const L: usize>(rho2: &[f64; L], w: &[f64; L]) -> [f64; L] {
+pub(crate) fn polar_angle_lanes<const L: usize, const FUSED: bool>(
+    rho2: &[f64; L],
+    w: &[f64; L],
+) -> [f64; L] {
     std::array::from_fn(|k| {
         let (rho, aw) = (rho2[k].sqrt(), w[k].abs());
         let steep = rho > aw;
@@ -353,7 +367,7 @@ pub(crate) fn polar_angle_lanes<const L: usize>(rho2: &[f64; L], w: &[f64; L]) -
         signed_offset(
             half_plane_offset(steep, left),
             steep != left,
-            atan_ratio(n, d),
+            atan_ratio::<FUSED>(n, d),
         )
     })
 }
@@ -361,7 +375,10 @@ pub(crate) fn polar_angle_lanes<const L: usize>(rho2: &[f64; L], w: &[f64; L]) -
 /// [`azimuth`] of every lane, y and x by lane, in the batch form (as
 /// [`polar_angle_lanes`]): below the x axis 2π − the half-plane angle.
 #[inline(always)]
-pub(crate) fn azimuth_lanes<const L: usize>(y: &[f64; L], x: &[f64; L]) -> [f64; L] {
+pub(crate) fn azimuth_lanes<const L: usize, const FUSED: bool>(
+    y: &[f64; L],
+    x: &[f64; L],
+) -> [f64; L] {
     std::array::from_fn(|k| {
         let (ax, ay) = (x[k].abs(), y[k].abs());
         let steep = ay > ax;
@@ -372,7 +389,7 @@ pub(crate) fn azimuth_lanes<const L: usize>(y: &[f64; L], x: &[f64; L]) -> [f64;
         let half = half_plane_offset(steep, left);
         // 2π − 0, π/2 or π: exact, or the rounding of 3π/2.
         let offset = if below { TAU - half } else { half };
-        signed_offset(offset, (steep != left) != below, atan_ratio(n, d))
+        signed_offset(offset, (steep != left) != below, atan_ratio::<FUSED>(n, d))
     })
 }
 
@@ -459,6 +476,14 @@ mod tests {
 
     #[test]
     fn reduced_arctangent_matches_the_library_on_both_sides_of_its_split() {
+        reduced_arctangent_matches::<false>();
+        // Fused: the FMA build's form (software `mul_add` where the machine
+        // has none: slower, the same values).
+        reduced_arctangent_matches::<true>();
+    }
+
+    fn reduced_arctangent_matches<const FUSED: bool>() {
+        let atan_ratio = atan_ratio::<FUSED>;
         // Every 2⁻¹⁶ of [0, 1], and the neighbours of the split at tan(π/8).
         let split = [
             f64::from_bits(TAN_PI_8.to_bits() - 1),
@@ -485,6 +510,13 @@ mod tests {
 
     #[test]
     fn batch_angles_agree_with_the_scalar_ones() {
+        batch_angles_agree::<false>();
+        batch_angles_agree::<true>();
+    }
+
+    fn batch_angles_agree<const FUSED: bool>() {
+        let polar_angle_lanes = polar_angle_lanes::<8, FUSED>;
+        let azimuth_lanes = azimuth_lanes::<8, FUSED>;
         /// Both forms are within 5·10⁻¹⁶ rad of the exact angle.
         const EPS: f64 = 1e-15;
         let mut x = 0x9e37_79b9_7f4a_7c15u64;

@@ -44,8 +44,8 @@ mod pose;
 pub use pose::{MIN_QUATERNION_NORM, Pose};
 
 pub(crate) use atan::{
-    ROUND_MAGIC, atan2, atan2_finite, azimuth, azimuth_lanes, normal_or_above, polar_angle,
-    polar_angle_lanes, wrap_tau,
+    ROUND_MAGIC, atan2, atan2_finite, azimuth, azimuth_lanes, mul_add, normal_or_above,
+    polar_angle, polar_angle_lanes, wrap_tau,
 };
 
 /// A type C direction: plane angle C and polar angle γ from the nadir, radians.

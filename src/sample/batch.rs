@@ -25,9 +25,12 @@
 //! the table, whose one division runs alongside the square root: for one
 //! direction at a time latency counts, for a batch throughput. The baked batch runs the
 //! scalar path's operations, so it gives the same bits. Every entry point is
-//! compiled for baseline x86-64 and for AVX2, and the `multiversion` crate
-//! picks one on the first call; Rust never fuses a multiply and an add by
-//! itself, so both builds give the same bits. Other frames and smooth mode
+//! compiled for baseline x86-64 and for AVX2 with FMA, and the `multiversion`
+//! crate picks one on the first call. Rust never fuses a multiply and an add
+//! by itself; the exact batch asks for it where the build has FMA (its
+//! polynomial, ρ² and the blend, [`mul_add`]): a few percent fewer cycles, and
+//! values an ulp or so from the baseline build's, which gives the bits of the
+//! plain expressions. Other frames and smooth mode
 //! take one direction at a time (the scalar path's values exactly). No call
 //! allocates. A length mismatch is an [`Error::Argument`] and nothing is
 //! written.
@@ -37,7 +40,7 @@ use multiversion::multiversion;
 
 use super::{BakedSampler, Frame, Interpolation, Sampler};
 use crate::error::{Error, Result};
-use crate::geometry::{azimuth_lanes, normal_or_above, polar_angle_lanes};
+use crate::geometry::{azimuth_lanes, mul_add, normal_or_above, polar_angle_lanes};
 
 /// Directions per block of the exact batch loops (type C, bilinear).
 const EXACT_LANES: usize = 8;
@@ -119,24 +122,29 @@ impl Sampler {
 
     /// Evaluates every direction of `dirs` into `out` (as long) with the
     /// frame and interpolation fixed per arm, so that each arm compiles to
-    /// its own branch-free dispatch.
+    /// its own branch-free dispatch; `FUSED` as for [`mul_add`].
     #[inline(always)]
-    fn run<O>(&self, dirs: &impl Directions, out: &mut [O], store: impl Fn(f64) -> O) {
+    fn run<O, const FUSED: bool>(
+        &self,
+        dirs: &impl Directions,
+        out: &mut [O],
+        store: impl Fn(f64) -> O,
+    ) {
         use Interpolation::Bilinear;
         match (self.frame, self.interpolation) {
             (Frame::Rotational, Bilinear) => {
-                self.each(Frame::Rotational, Bilinear, dirs, out, store)
+                self.each::<O, FUSED>(Frame::Rotational, Bilinear, dirs, out, store)
             }
-            (Frame::C, Bilinear) => self.each(Frame::C, Bilinear, dirs, out, store),
-            (Frame::B, Bilinear) => self.each(Frame::B, Bilinear, dirs, out, store),
-            (Frame::A, Bilinear) => self.each(Frame::A, Bilinear, dirs, out, store),
+            (Frame::C, Bilinear) => self.each::<O, FUSED>(Frame::C, Bilinear, dirs, out, store),
+            (Frame::B, Bilinear) => self.each::<O, FUSED>(Frame::B, Bilinear, dirs, out, store),
+            (Frame::A, Bilinear) => self.each::<O, FUSED>(Frame::A, Bilinear, dirs, out, store),
             // Smooth mode is dominated by its sixteen-node stencil; one loop.
-            (frame, interpolation) => self.each(frame, interpolation, dirs, out, store),
+            (frame, interpolation) => self.each::<O, FUSED>(frame, interpolation, dirs, out, store),
         }
     }
 
     #[inline(always)]
-    fn each<O>(
+    fn each<O, const FUSED: bool>(
         &self,
         frame: Frame,
         interpolation: Interpolation,
@@ -149,7 +157,7 @@ impl Sampler {
         {
             // Blocks of EXACT_LANES directions, the tail one by one below.
             for (b, o) in out.chunks_exact_mut(EXACT_LANES).enumerate() {
-                self.block_c(frame, &dirs.lanes(b), o, &store);
+                self.block_c::<O, FUSED>(frame, &dirs.lanes(b), o, &store);
             }
             done = out.len() / EXACT_LANES * EXACT_LANES;
         }
@@ -166,7 +174,7 @@ impl Sampler {
     /// packs into vector registers. A block with a direction too short or
     /// too long to square (or not finite) goes the scalar way.
     #[inline(always)]
-    fn block_c<O>(
+    fn block_c<O, const FUSED: bool>(
         &self,
         frame: Frame,
         [x, y, z]: &[[f64; EXACT_LANES]; 3],
@@ -174,7 +182,8 @@ impl Sampler {
         store: &impl Fn(f64) -> O,
     ) {
         // ρ² = x² + y², shared by the length test and the polar angle.
-        let rho2: [f64; EXACT_LANES] = std::array::from_fn(|k| x[k] * x[k] + y[k] * y[k]);
+        let fma = mul_add::<FUSED>;
+        let rho2: [f64; EXACT_LANES] = std::array::from_fn(|k| fma(x[k], x[k], y[k] * y[k]));
         let normal =
             (0..EXACT_LANES).fold(true, |all, k| all & normal_or_above(rho2[k] + z[k] * z[k]));
         if !normal {
@@ -186,9 +195,9 @@ impl Sampler {
         }
         // Pass 1: the angles, in the batch form of the arctangent (a division
         // and a polynomial a lane, no table).
-        let b = polar_angle_lanes(&rho2, &z.map(|z| -z));
+        let b = polar_angle_lanes::<EXACT_LANES, FUSED>(&rho2, &z.map(|z| -z));
         let a = if frame == Frame::C {
-            azimuth_lanes(y, x)
+            azimuth_lanes::<EXACT_LANES, FUSED>(y, x)
         } else {
             [0.0; EXACT_LANES]
         };
@@ -219,11 +228,20 @@ impl Sampler {
                 (v[0][k], v[1][k]) = (t[0], t[1]);
             }
         }
+        // (1 − t)·a + t·b, the scalar path's blend; with FMA a + t·(b − a),
+        // one rounding from it, in two instructions instead of four.
+        let lerp = |t: f64, a: f64, b: f64| {
+            if FUSED {
+                t.mul_add(b - a, a)
+            } else {
+                (1.0 - t) * a + t * b
+            }
+        };
         for k in 0..EXACT_LANES {
-            let c0 = (1.0 - tb[k]) * v[0][k] + tb[k] * v[1][k];
+            let c0 = lerp(tb[k], v[0][k], v[1][k]);
             let value = if frame == Frame::C {
-                let c1 = (1.0 - tb[k]) * v[2][k] + tb[k] * v[3][k];
-                (1.0 - ta[k]) * c0 + ta[k] * c1
+                let c1 = lerp(tb[k], v[2][k], v[3][k]);
+                lerp(ta[k], c0, c1)
             } else {
                 c0
             };
@@ -484,30 +502,43 @@ impl<T: Copy + Into<f64>> Directions for Soa<'_, T> {
     }
 }
 
-// The batch loops, each compiled for baseline x86-64 and for AVX2 (four f64
-// or eight f32 lanes per instruction instead of two or four), chosen at run
-// time on the first call. The code is the same, so are the values.
+// The batch loops, each compiled for baseline x86-64 and for AVX2 with FMA
+// (four f64 or eight f32 lanes per instruction instead of two or four, and a
+// product and a sum in one), chosen at run time on the first call. The exact
+// batch fuses its polynomial and blends where the build has FMA
+// ([`mul_add`]); the baked batch runs the scalar path's operations in both.
 
-#[multiversion(targets("x86_64+avx2"))]
+/// Whether the selected build of a multiversioned function has FMA.
+macro_rules! fused {
+    () => {
+        multiversion::target::selected_target!().supports_feature_str("fma")
+    };
+}
+
+#[multiversion(targets("x86_64+avx2+fma"))]
 fn exact_aos(s: &Sampler, dirs: &[Vec3], out: &mut [f32]) {
-    s.run(&Aos(dirs), out, |v| v as f32);
+    const FUSED: bool = fused!();
+    s.run::<_, FUSED>(&Aos(dirs), out, |v| v as f32);
 }
 
-#[multiversion(targets("x86_64+avx2"))]
+#[multiversion(targets("x86_64+avx2+fma"))]
 fn exact_soa(s: &Sampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
-    s.run(&Soa([xs, ys, zs]), out, |v| v as f32);
+    const FUSED: bool = fused!();
+    s.run::<_, FUSED>(&Soa([xs, ys, zs]), out, |v| v as f32);
 }
 
-#[multiversion(targets("x86_64+avx2"))]
+#[multiversion(targets("x86_64+avx2+fma"))]
 fn exact_f64(s: &Sampler, dirs: &[DVec3], out: &mut [f64]) {
-    s.run(&Aos(dirs), out, |v| v);
+    const FUSED: bool = fused!();
+    s.run::<_, FUSED>(&Aos(dirs), out, |v| v);
 }
 
 /// The directions `(xs[k], ys[k], zs[k])` in f64, for the grids
 /// ([`IntensityDistribution::intensity_into_soa`](super::IntensityDistribution::intensity_into_soa)).
-#[multiversion(targets("x86_64+avx2"))]
+#[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn exact_soa_f64(s: &Sampler, xs: &[f64], ys: &[f64], zs: &[f64], out: &mut [f64]) {
-    s.run(&Soa([xs, ys, zs]), out, |v| v);
+    const FUSED: bool = fused!();
+    s.run::<_, FUSED>(&Soa([xs, ys, zs]), out, |v| v);
 }
 
 #[multiversion(targets("x86_64+avx2"))]
@@ -522,7 +553,55 @@ fn baked_soa(b: &BakedSampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f3
 
 #[cfg(test)]
 mod tests {
-    use super::floor_lane;
+    use super::{Aos, DVec3, Sampler, floor_lane};
+    use crate::synth::{Layout, from_fn};
+
+    /// Both builds' forms of the exact batch (plain and fused: the one this
+    /// machine does not pick is otherwise never run) against the scalar path,
+    /// on a full, a half and a rotational table with a steep peak.
+    #[test]
+    fn fused_and_plain_batches_agree_with_the_scalar_path() {
+        let steps = |n: usize, end: f64| -> Vec<f64> {
+            (0..n)
+                .map(|k| end * k as f64 / (n - 1).max(1) as f64)
+                .collect()
+        };
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let dirs: Vec<DVec3> = (0..4099)
+            .map(|k| DVec3::new(next(), next(), next()) * 10f64.powi(k % 7 - 3))
+            .collect();
+        for planes in [steps(361, 360.0), steps(37, 180.0), vec![0.0]] {
+            let layout = Layout::new(steps(181, 180.0), planes);
+            let p = from_fn(&layout, |c, g| {
+                1000.0 * g.to_radians().cos().max(0.0).powi(40) + 50.0 + c * 0.1
+            })
+            .unwrap();
+            let s = Sampler::new(&p);
+            let slack = 1e-10 * s.max_candela();
+            let (mut plain, mut fused) = (vec![0.0; dirs.len()], vec![0.0; dirs.len()]);
+            s.run::<_, false>(&Aos(&dirs[..]), &mut plain, |v| v);
+            s.run::<_, true>(&Aos(&dirs[..]), &mut fused, |v| v);
+            for (k, &d) in dirs.iter().enumerate() {
+                let want = s.intensity(d);
+                assert!(
+                    (plain[k] - want).abs() <= slack,
+                    "plain {d}: {} vs {want}",
+                    plain[k]
+                );
+                assert!(
+                    (fused[k] - want).abs() <= slack,
+                    "fused {d}: {} vs {want}",
+                    fused[k]
+                );
+            }
+        }
+    }
 
     #[test]
     fn floor_lane_is_the_truncating_conversion_on_its_range() {
