@@ -6,19 +6,22 @@ use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use gonio::metrics::{FluxReference, reference_lumens};
+use gonio::model::Photometry;
 use gonio::plot::DiagramSpec;
 use gonio::sample::Sampler;
 use gonio::summary::Summary;
 
 use super::PlotLook;
-use super::plot::{ImageOutput, Kind, Loaded};
+use super::plot::{ImageOutput, IntensityUnit, Kind, Loaded};
 use super::table::{TableFormat, csv_field};
 
 /// Arguments of `gonio compare`.
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Examples:\n  gonio compare a.ies b.ldt\n  \
     gonio compare a.ies a-converted.ldt --format json\n  \
-    gonio compare a.ies b.ies c.ldt -o overlay.svg --kind cartesian")]
+    gonio compare a.ies b.ies c.ldt -o overlay.svg --kind cartesian\n  \
+    gonio compare a.ies b.ldt --units cdklm")]
 pub(crate) struct Args {
     /// Two or more photometric files (.ies or .ldt); the first is the
     /// reference the differences are taken from. One of them may be `-`,
@@ -42,6 +45,11 @@ pub(crate) struct Args {
     /// in each of `--planes` (type C angles, whatever the file's type).
     #[arg(long, value_delimiter = ',', default_values_t = [0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0])]
     gammas: Vec<f64>,
+    /// Unit of the intensities in the table and the overlay: cd/klm
+    /// compares shapes whatever the flux (per 1000 lamp lumens; per 1000
+    /// luminaire lumens for absolute photometry; a row says which).
+    #[arg(long, value_enum, default_value_t)]
+    units: IntensityUnit,
     #[command(flatten)]
     image: ImageOutput,
     #[command(flatten)]
@@ -118,14 +126,30 @@ fn numeric(
     }
 }
 
-/// The comparison of `summaries` (with their samplers) at the angles asked.
+/// The comparison of `summaries` (with their samplers) at the angles asked,
+/// intensities in cd, or in cd/klm when `per_kilolumen` (then `photometries`
+/// give each file's reference flux, and a file without one, a dark table,
+/// has no intensity values).
 fn compare(
     names: Vec<String>,
+    photometries: &[Photometry],
     summaries: &[Summary],
     samplers: &[Sampler],
-    planes: &[f64],
-    gammas: &[f64],
+    angles: (&[f64], &[f64]),
+    per_kilolumen: bool,
 ) -> Comparison {
+    let (planes, gammas) = angles;
+    let references: Vec<_> = photometries.iter().map(reference_lumens).collect();
+    // The factor from cd to the table's intensity unit, per file.
+    let scales: Vec<Option<f64>> = references
+        .iter()
+        .map(|r| match (per_kilolumen, r) {
+            (false, _) => Some(1.0),
+            (true, Some((lumens, _))) => Some(1000.0 / lumens),
+            (true, None) => None,
+        })
+        .collect();
+    let intensity_unit = if per_kilolumen { "cd/klm" } else { "cd" };
     let each = |f: &dyn Fn(&Summary) -> Option<f64>| summaries.iter().map(f).collect::<Vec<_>>();
     let mut rows = vec![
         numeric(
@@ -136,8 +160,12 @@ fn compare(
         ),
         numeric(
             "maximum intensity",
-            "cd",
-            each(&|s| Some(s.max_candela)),
+            intensity_unit,
+            summaries
+                .iter()
+                .zip(&scales)
+                .map(|(s, k)| k.map(|k| s.max_candela * k))
+                .collect(),
             Difference::Percent,
         ),
         numeric(
@@ -178,14 +206,33 @@ fn compare(
         differences: vec![None; summaries.len()],
         difference: Difference::None,
     });
+    if per_kilolumen {
+        rows.push(Row {
+            quantity: "cd/klm relative to".into(),
+            unit: "",
+            values: references
+                .iter()
+                .map(|r| {
+                    serde_json::Value::from(match r {
+                        Some((lm, FluxReference::Lamp)) => format!("lamps, {lm} lm"),
+                        Some((lm, FluxReference::Luminaire)) => format!("luminaire, {lm:.1} lm"),
+                        None => "none: dark table".to_owned(),
+                    })
+                })
+                .collect(),
+            differences: vec![None; summaries.len()],
+            difference: Difference::None,
+        });
+    }
     for &c in planes {
         for &g in gammas {
             rows.push(numeric(
                 format!("I(C{}, γ{})", deg(c), deg(g)),
-                "cd",
+                intensity_unit,
                 samplers
                     .iter()
-                    .map(|s| Some(s.intensity_cgamma(c, g)))
+                    .zip(&scales)
+                    .map(|(s, k)| k.map(|k| s.intensity_cgamma(c, g) * k))
                     .collect(),
                 Difference::Percent,
             ));
@@ -334,19 +381,21 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let loaded = Loaded::read(&args.files)?;
     let (photometries, samplers, names) = (&loaded.photometries, &loaded.samplers, &loaded.names);
     let summaries: Vec<Summary> = photometries.iter().map(Summary::of).collect();
+    let per_kilolumen = matches!(args.units, IntensityUnit::Cdklm);
     let table = compare(
         names.clone(),
+        photometries,
         &summaries,
         samplers,
-        &args.planes,
-        &args.gammas,
+        (&args.planes, &args.gammas),
+        per_kilolumen,
     );
     let to_stdout = args.output.as_deref().is_some_and(super::plot::is_stdout);
     if let Some((path, format, options)) = image {
         let files = loaded.overlaid();
         let spec = DiagramSpec {
             planes_deg: args.planes.clone(),
-            per_kilolumen: false,
+            per_kilolumen,
             title: Some("comparison".into()),
         };
         super::plot::write_overlay(path, format, args.kind, &files, &spec, &options)?;

@@ -24,6 +24,6 @@ pub use flux_code::{CieFluxCode, cie_flux_code, cone_half_angles_deg};
 pub use zonal::{BAND_WIDTH_DEG, NAMED_ZONES, ZonalLumens, Zone, zonal_lumens, zone_lumens};
 pub use zonal_cavity::{
     FluxReference, RESAMPLE_C_STEP_DEG, RESAMPLE_GAMMA_STEP_DEG, ROOM_INDICES, ZONAL_MULTIPLIER_A,
-    ZONAL_MULTIPLIER_B, ZoneFluxes, direct_ratios, direct_ratios_of, zonal_direct_ratio,
-    zone_fluxes,
+    ZONAL_MULTIPLIER_B, ZoneFluxes, direct_ratios, direct_ratios_of, reference_lumens,
+    zonal_direct_ratio, zone_fluxes,
 };

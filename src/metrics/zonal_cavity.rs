@@ -76,6 +76,27 @@ pub enum FluxReference {
     Luminaire,
 }
 
+/// The lumens that relative figures (cd/klm, a CU table's percentages) are
+/// per, and which flux that is: the rated lamp lumens, or for absolute
+/// photometry (no lamp lumens) the luminaire's own, [`total_lumens`].
+/// `None` when that is not a positive finite number (a dark table).
+///
+/// ```
+/// use gonio::metrics::{FluxReference, reference_lumens};
+/// // The synthetic profiles are rated at their flux, as one lamp.
+/// let p = gonio::synth::lambertian(1000.0, 5.0)?;
+/// assert_eq!(reference_lumens(&p), Some((1000.0, FluxReference::Lamp)));
+/// # Ok::<(), gonio::Error>(())
+/// ```
+#[must_use]
+pub fn reference_lumens(p: &Photometry) -> Option<(f64, FluxReference)> {
+    let (lumens, reference) = match p.lamp_lumens() {
+        Some(lamp) if !p.is_absolute() => (lamp, FluxReference::Lamp),
+        _ => (total_lumens(p), FluxReference::Luminaire),
+    };
+    (lumens.is_finite() && lumens > 0.0).then_some((lumens, reference))
+}
+
 /// The fluxes a CU table is built on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -138,15 +159,11 @@ pub fn zone_fluxes(p: &Photometry) -> Result<ZoneFluxes> {
     zone.copy_from_slice(&lumens[..9]);
     let downward_lumens = zone.iter().sum();
     let upward_lumens = lumens[9];
-    let (reference_lumens, reference) = match p.lamp_lumens() {
-        Some(lamp) if !p.is_absolute() => (lamp, FluxReference::Lamp),
-        _ => (total_lumens(p), FluxReference::Luminaire),
-    };
-    if !(reference_lumens.is_finite() && reference_lumens > 0.0) {
+    let Some((reference_lumens, reference)) = reference_lumens(p) else {
         return Err(Error::Argument(
             "no lumens to relate the coefficients of utilization to: the table is dark".into(),
         ));
-    }
+    };
     Ok(ZoneFluxes {
         zone_lumens: zone,
         downward_lumens,

@@ -12,6 +12,7 @@ use glam::DVec3;
 
 use super::ticks;
 use super::{AngleMarks, CartesianPlot, Curve, CurveStyle, Dash, PolarCurve, PolarDiagram};
+use crate::metrics::FluxReference;
 use crate::model::{PhotometricType, Photometry};
 use crate::sample::Sampler;
 
@@ -94,29 +95,24 @@ fn unit(p: &Photometry, per_kilolumen: bool) -> (f64, &'static str, Option<Strin
     if !per_kilolumen {
         return (1.0, "cd", None);
     }
-    let (reference, note) = match p.lamp_lumens() {
-        Some(l) => (
-            l,
-            format!(
+    match crate::metrics::reference_lumens(p) {
+        Some((l, FluxReference::Lamp)) => (
+            1000.0 / l,
+            "cd/klm",
+            Some(format!(
                 "cd/klm: normalised to 1000 lm of lamp flux ({} lm)",
                 ticks::format_thousands(l)
-            ),
+            )),
         ),
-        None => {
-            let l = crate::metrics::total_lumens(p);
-            (
-                l,
-                format!(
-                    "cd/klm normalised from absolute photometry: per 1000 lm of luminaire flux ({} lm)",
-                    ticks::format_thousands(l)
-                ),
-            )
-        }
-    };
-    if reference > 0.0 {
-        (1000.0 / reference, "cd/klm", Some(note))
-    } else {
-        (1.0, "cd", None)
+        Some((l, FluxReference::Luminaire)) => (
+            1000.0 / l,
+            "cd/klm",
+            Some(format!(
+                "cd/klm normalised from absolute photometry: per 1000 lm of luminaire flux ({} lm)",
+                ticks::format_thousands(l)
+            )),
+        ),
+        None => (1.0, "cd", None),
     }
 }
 

@@ -176,3 +176,90 @@ fn compare_needs_two_files_and_sane_angles() {
     let line = fails(d, &["compare", &a, &b, "-o", "x.jpg"]);
     assert!(line.contains("x.jpg"), "{line}");
 }
+
+#[test]
+fn compare_in_cd_per_klm_divides_by_each_files_reference_flux() {
+    let dir = tmp();
+    let d = dir.path();
+    let (a, b) = pair(d);
+    // An isotropic 1000 lm source (1000/4π cd/klm everywhere), and a file
+    // with absolute photometry, whose reference is its own flux.
+    synth(d, &["isotropic", "--lumens", "1000", "-o", "iso.ies"]);
+    let absolute = write_absolute(d);
+    let absolute = absolute.to_str().unwrap();
+    let args = ["compare", &a, &b, "iso.ies", absolute, "--units", "cdklm"];
+    let v = json(&ok(d, &[&args[..], &["--format", "json"]].concat()));
+    let rows = v["rows"].as_array().unwrap();
+    let row = |q: &str| {
+        rows.iter()
+            .find(|r| r["quantity"] == q)
+            .unwrap_or_else(|| panic!("no row {q}"))
+    };
+    let (ia, ib) = (info(d, &a), info(d, &b));
+    let per_klm = |i: &serde_json::Value| 1000.0 / num(i, "lamp_lumens");
+    let max = row("maximum intensity");
+    assert_eq!(max["unit"], "cd/klm");
+    close(
+        max["values"][0].as_f64().unwrap(),
+        num(&ia, "max_candela") * per_klm(&ia),
+        1e-12,
+        "downlight maximum",
+    );
+    close(
+        max["values"][1].as_f64().unwrap(),
+        num(&ib, "max_candela") * per_klm(&ib),
+        1e-12,
+        "wallwasher maximum",
+    );
+    let iso = 1000.0 / (4.0 * std::f64::consts::PI);
+    close(max["values"][2].as_f64().unwrap(), iso, 1e-9, "isotropic");
+    let flux = num(&info(d, absolute), "total_lumens");
+    close(
+        max["values"][3].as_f64().unwrap(),
+        100.0 * 1000.0 / flux,
+        1e-12,
+        "absolute photometry per its own flux",
+    );
+    // The downlight stores 714.4 cd at 30° (952.5 cd · cos² γ, rounded),
+    // against 2200 lamp lumens.
+    let i30 = row("I(C0, γ30)");
+    assert_eq!(i30["unit"], "cd/klm");
+    close(
+        i30["values"][0].as_f64().unwrap(),
+        714.4 / 2.2,
+        1e-9,
+        "downlight at 30°",
+    );
+    close(
+        i30["values"][2].as_f64().unwrap(),
+        iso,
+        1e-9,
+        "isotropic at 30°",
+    );
+    // The flux stays in lumens; the reference row says which flux.
+    close(
+        row("luminous flux")["values"][0].as_f64().unwrap(),
+        num(&ia, "total_lumens"),
+        1e-12,
+        "flux",
+    );
+    let reference = &row("cd/klm relative to")["values"];
+    assert_eq!(reference[0], "lamps, 2200 lm");
+    assert_eq!(reference[1], "lamps, 1500 lm");
+    assert_eq!(reference[2], "lamps, 1000 lm");
+    assert_eq!(reference[3], format!("luminaire, {flux:.1} lm"));
+    // In candela (the default) there is no reference row.
+    let plain = json(&ok(d, &["compare", &a, &b, "--format", "json"]));
+    assert!(
+        plain["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r["quantity"] != "cd/klm relative to" && r["unit"] != "cd/klm")
+    );
+    // The overlay is drawn in cd/klm too, and says what each file is per.
+    ok(d, &[&args[..], &["-o", "overlay.svg"]].concat());
+    let svg = std::fs::read_to_string(d.join("overlay.svg")).unwrap();
+    assert!(svg.contains("cd/klm"), "overlay unit");
+    assert!(svg.contains("absolute photometry"), "overlay note");
+}
