@@ -554,34 +554,22 @@ fn baked_soa(b: &BakedSampler, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f3
 #[cfg(test)]
 mod tests {
     use super::{Aos, DVec3, Sampler, floor_lane};
-    use crate::synth::{Layout, from_fn};
+    use crate::test_support::{XorShift, range, type_c};
 
     /// Both builds' forms of the exact batch (plain and fused: the one this
     /// machine does not pick is otherwise never run) against the scalar path,
     /// on a full, a half and a rotational table with a steep peak.
     #[test]
     fn fused_and_plain_batches_agree_with_the_scalar_path() {
-        let steps = |n: usize, end: f64| -> Vec<f64> {
-            (0..n)
-                .map(|k| end * k as f64 / (n - 1).max(1) as f64)
-                .collect()
-        };
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rng = XorShift(0x9e37_79b9_7f4a_7c15);
+        let mut next = || 2.0 * rng.next_f64() - 1.0;
         let dirs: Vec<DVec3> = (0..4099)
             .map(|k| DVec3::new(next(), next(), next()) * 10f64.powi(k % 7 - 3))
             .collect();
-        for planes in [steps(361, 360.0), steps(37, 180.0), vec![0.0]] {
-            let layout = Layout::new(steps(181, 180.0), planes);
-            let p = from_fn(&layout, |c, g| {
+        for planes in [range(0.0, 360.0, 361), range(0.0, 180.0, 37), vec![0.0]] {
+            let p = type_c(planes, range(0.0, 180.0, 181), |c, g| {
                 1000.0 * g.to_radians().cos().max(0.0).powi(40) + 50.0 + c * 0.1
-            })
-            .unwrap();
+            });
             let s = Sampler::new(&p);
             let slack = 1e-10 * s.max_candela();
             let (mut plain, mut fused) = (vec![0.0; dirs.len()], vec![0.0; dirs.len()]);

@@ -13,6 +13,16 @@ fn pair(d: &std::path::Path) -> (String, String) {
     )
 }
 
+/// The row of `quantity` in `compare --format json` output.
+fn row_of<'a>(v: &'a serde_json::Value, quantity: &str) -> &'a serde_json::Value {
+    v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["quantity"] == quantity)
+        .unwrap_or_else(|| panic!("no row {quantity}"))
+}
+
 #[test]
 fn compare_prints_the_golden_table() {
     let dir = tmp();
@@ -37,12 +47,7 @@ fn compare_json_holds_the_figures_of_info_and_the_differences() {
         v["files"],
         serde_json::json!(["downlight.ies", "wallwasher.ldt"])
     );
-    let rows = v["rows"].as_array().unwrap();
-    let row = |q: &str| {
-        rows.iter()
-            .find(|r| r["quantity"] == q)
-            .unwrap_or_else(|| panic!("no row {q}"))
-    };
+    let row = |q: &str| row_of(&v, q);
     let (ia, ib) = (info(d, &a), info(d, &b));
     for (q, key) in [
         ("luminous flux", "total_lumens"),
@@ -189,12 +194,7 @@ fn compare_in_cd_per_klm_divides_by_each_files_reference_flux() {
     let absolute = absolute.to_str().unwrap();
     let args = ["compare", &a, &b, "iso.ies", absolute, "--units", "cdklm"];
     let v = json(&ok(d, &[&args[..], &["--format", "json"]].concat()));
-    let rows = v["rows"].as_array().unwrap();
-    let row = |q: &str| {
-        rows.iter()
-            .find(|r| r["quantity"] == q)
-            .unwrap_or_else(|| panic!("no row {q}"))
-    };
+    let row = |q: &str| row_of(&v, q);
     let (ia, ib) = (info(d, &a), info(d, &b));
     let per_klm = |i: &serde_json::Value| 1000.0 / num(i, "lamp_lumens");
     let max = row("maximum intensity");
