@@ -139,16 +139,22 @@ fn compare(
     per_kilolumen: bool,
 ) -> Comparison {
     let (planes, gammas) = angles;
-    let references: Vec<_> = photometries.iter().map(reference_lumens).collect();
+    // Each file's reference flux, only when asked for: for absolute
+    // photometry it is one more integration of the table.
+    let references: Vec<_> = if per_kilolumen {
+        photometries.iter().map(reference_lumens).collect()
+    } else {
+        Vec::new()
+    };
     // The factor from cd to the table's intensity unit, per file.
-    let scales: Vec<Option<f64>> = references
-        .iter()
-        .map(|r| match (per_kilolumen, r) {
-            (false, _) => Some(1.0),
-            (true, Some((lumens, _))) => Some(1000.0 / lumens),
-            (true, None) => None,
-        })
-        .collect();
+    let scales: Vec<Option<f64>> = if per_kilolumen {
+        references
+            .iter()
+            .map(|r| r.map(|(lumens, _)| 1000.0 / lumens))
+            .collect()
+    } else {
+        vec![Some(1.0); summaries.len()]
+    };
     let intensity_unit = if per_kilolumen { "cd/klm" } else { "cd" };
     let each = |f: &dyn Fn(&Summary) -> Option<f64>| summaries.iter().map(f).collect::<Vec<_>>();
     let mut rows = vec![
