@@ -25,8 +25,10 @@ const POW10: [f64; 23] = [
 /// Plain decimals with at most 15 significant digits and 22 fraction digits take
 /// a fast path: the digits form an integer m < 2⁵³ and the result is m / 10ᵏ,
 /// one correctly rounded division of two exact values, hence the same double
-/// the standard parser returns (Clinger's fast path). Anything else (exponents,
-/// long mantissas, `inf`, `nan`) goes to the standard parser. Returns `None` for
+/// the standard parser returns (Clinger's fast path). With 16 to 19 digits
+/// (the shortest round-trip text of most doubles) the quotient is taken in
+/// 128-bit integers and rounded exactly. Anything else (exponents, longer
+/// mantissas, `inf`, `nan`) goes to the standard parser. Returns `None` for
 /// a token that is not a number; non-finite results are returned and left for
 /// the caller to refuse.
 #[must_use]
@@ -40,11 +42,11 @@ pub fn parse_f64(token: &[u8]) -> Option<f64> {
 }
 
 /// Clinger's fast path over the plain decimal (`[+-]digits[.digits]`) at the
-/// start of `bytes`: returns its value when it has at most 15 significant
-/// digits and 22 fraction digits, and the index where scanning stopped (the
-/// first byte that is not part of a plain decimal, or the first byte past
-/// the 2nd dot). The value is only meaningful for the caller when that
-/// index ends the token.
+/// start of `bytes` (and [`long_decimal`] past 15 digits): returns its value
+/// when it has at most 19 significant digits and 22 fraction digits, and the
+/// index where scanning stopped (the first byte that is not part of a plain
+/// decimal, or the first byte past the 2nd dot). The value is only
+/// meaningful for the caller when that index ends the token.
 #[inline(always)]
 fn plain_decimal(bytes: &[u8]) -> (Option<f64>, usize) {
     let (negative, start) = match bytes.first() {
@@ -71,20 +73,72 @@ fn plain_decimal(bytes: &[u8]) -> (Option<f64>, usize) {
         i += 1;
     }
     let frac_digits = dot.map_or(0, |d| i - d - 1);
-    if any_digit && n_digits <= 15 && frac_digits < POW10.len() {
+    if !any_digit || frac_digits >= POW10.len() {
+        return (None, i);
+    }
+    // Up to 19 digits the mantissa is exact in a u64 (< 10¹⁹).
+    if n_digits > 19 {
+        return (None, i);
+    }
+    let value = decimal_value(mantissa, frac_digits);
+    (Some(if negative { -value } else { value }), i)
+}
+
+/// `mantissa / 10^frac_digits`, correctly rounded, for an exact mantissa
+/// (below 10¹⁹) and at most 22 fraction digits: Clinger's fast path (one
+/// division of two exact doubles) when the mantissa is at most 2⁵³,
+/// [`long_decimal`] above.
+#[inline(always)]
+fn decimal_value(mantissa: u64, frac_digits: usize) -> f64 {
+    if mantissa <= 1 << 53 {
         // An integer needs no division (by 1: the same value).
-        let value = if frac_digits == 0 {
+        if frac_digits == 0 {
             mantissa as f64
         } else {
             mantissa as f64 / POW10[frac_digits]
-        };
-        (Some(if negative { -value } else { value }), i)
+        }
     } else {
-        (None, i)
+        long_decimal(mantissa, frac_digits)
     }
 }
 
-/// The plain decimal (`[+-]digits[.digits]`, at most 15 significant and 22
+/// `mantissa / 10^frac_digits`, correctly rounded (ties to even), for the
+/// mantissas above 2⁵³ (16 to 19 digits) that Clinger's fast path cannot
+/// take: what shortest round-trip writers (Python, JavaScript) put in many
+/// values.
+///
+/// 10ᵏ = 2ᵏ·5ᵏ, so the quotient is `n / 5ᵏ` scaled by a power of two, with
+/// `n = mantissa · 2ˢ` shifted to fill 128 bits. For k ≤ 22, 5ᵏ < 2⁵², so
+/// the integer quotient q keeps at least 76 bits; its top 53 are the
+/// significand, and the bits below with the remainder (which only breaks
+/// ties) decide the rounding exactly. The mantissa is above 2⁵³, so the
+/// result is above 10⁻⁷: always a normal number.
+#[inline(never)]
+fn long_decimal(mantissa: u64, frac_digits: usize) -> f64 {
+    debug_assert!(mantissa > 1 << 53 && frac_digits < POW10.len());
+    let shift = 64 + mantissa.leading_zeros();
+    let n = u128::from(mantissa) << shift;
+    let five = u128::from(5u64.pow(frac_digits as u32));
+    let (q, r) = (n / five, n % five);
+    let drop = 128 - q.leading_zeros() - 53;
+    let mut significand = (q >> drop) as u64;
+    let below = q & ((1u128 << drop) - 1);
+    let half = 1u128 << (drop - 1);
+    if below > half || (below == half && (r != 0 || significand & 1 == 1)) {
+        significand += 1;
+    }
+    // The value is significand · 2^(drop − shift − k); a carry to 2⁵³ only
+    // moves the binary point.
+    let mut exponent = i64::from(drop) - i64::from(shift) - frac_digits as i64;
+    if significand == 1 << 53 {
+        significand >>= 1;
+        exponent += 1;
+    }
+    let biased = (exponent + 52 + 1023) as u64;
+    f64::from_bits((biased << 52) | (significand & ((1 << 52) - 1)))
+}
+
+/// The plain decimal (`[+-]digits[.digits]`, at most 19 significant and 22
 /// fraction digits) at the start of `bytes`, converted exactly, and the
 /// number of bytes it spans; `None` when the start is not one. The caller
 /// decides whether what follows ends the token (a separator for IES, a blank
@@ -141,10 +195,10 @@ fn digits_value(word: u64, k: usize) -> u64 {
 const POW10_U64: [u64; 8] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000];
 
 /// A word-at-a-time [`plain_decimal`] for the common case: at most 7 integer
-/// and 15 fraction digits, 15 in all, with at least 8 bytes after each
+/// and 15 fraction digits, 19 in all, with at least 8 bytes after each
 /// word's start. Returns the value and the index where it ends, or `None` to
-/// let the byte-wise path decide. At most 15 digits, so the mantissa is
-/// below 2⁵³ and the division is Clinger's exact fast path.
+/// let the byte-wise path decide. At most 19 digits, so the mantissa is
+/// exact and [`decimal_value`] rounds it correctly.
 #[inline(always)]
 fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
     let (negative, start) = match bytes.first() {
@@ -181,11 +235,12 @@ fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
         frac_digits = leading_digits(frac_word);
         if frac_digits == 8 {
             // A long fraction (`1248.38678157`, as some exporters write
-            // every value): the next word too, while the digits number at
-            // most 15 (so m < 10¹⁵ < 2⁵³).
+            // every value, or the 17 digits of `19.60136576983576`): the
+            // next word too, while the digits number at most 19 (so
+            // m < 10¹⁹ is exact).
             let more_word = load8(bytes, end + 9)?;
             let more = leading_digits(more_word);
-            if more == 8 || int_digits + 8 + more > 15 {
+            if more == 8 || int_digits + 8 + more > 19 {
                 return None;
             }
             mantissa = (mantissa * 100_000_000 + digits_value(frac_word, 8)) * POW10_U64[more]
@@ -199,12 +254,7 @@ fn swar_decimal(bytes: &[u8]) -> Option<(f64, usize)> {
     if int_digits + frac_digits == 0 {
         return None;
     }
-    // An integer needs no division (by 1: the same value).
-    let value = if frac_digits == 0 {
-        mantissa as f64
-    } else {
-        mantissa as f64 / POW10[frac_digits]
-    };
+    let value = decimal_value(mantissa, frac_digits);
     Some((if negative { -value } else { value }, end))
 }
 
@@ -787,6 +837,46 @@ mod tests {
                     break;
                 }
             }
+        }
+
+        #[test]
+        fn long_decimals_match_std(m in 1_000_000_000_000_000u64..=u64::MAX, k in 0usize..23, neg: bool) {
+            // 16 to 20 digits (the 20-digit ones go to the standard parser),
+            // the dot anywhere, also left of all digits.
+            let digits = m.to_string();
+            let s = if k == 0 {
+                digits.clone()
+            } else if k < digits.len() {
+                format!("{}.{}", &digits[..digits.len() - k], &digits[digits.len() - k..])
+            } else {
+                format!("0.{}{digits}", "0".repeat(k - digits.len()))
+            };
+            let s = if neg { format!("-{s}") } else { s };
+            let expected = s.parse::<f64>().ok();
+            prop_assert_eq!(parse_f64(s.as_bytes()).map(f64::to_bits), expected.map(f64::to_bits), "{}", s);
+            let mut sc = Scanner::new(s.as_bytes(), 1);
+            prop_assert_eq!(sc.next_number("n").map(|r| r.map(f64::to_bits)), expected.map(|v| Ok(v.to_bits())));
+        }
+
+        #[test]
+        fn long_integers_round_ties_to_even(n in (1u64 << 53)..10_000_000_000_000_000_000) {
+            // Past 2⁵³ consecutive doubles are 2, 4, … apart, so a random
+            // integer is often exactly halfway between two: the ties.
+            let s = n.to_string();
+            prop_assert_eq!(parse_f64(s.as_bytes()).map(f64::to_bits), s.parse::<f64>().ok().map(f64::to_bits), "{}", s);
+        }
+
+        #[test]
+        fn long_fractions_round_ties_to_even(bits in 2f64.powi(50).to_bits()..2f64.powi(53).to_bits(), above: bool) {
+            // The decimal exactly halfway between a double of 16 digits and
+            // the next one (at least a quarter apart from 2⁵⁰ on, so the
+            // midpoint is a whole number of eighths: three fraction digits,
+            // 19 in all), and an eighth past it.
+            let eighths = (f64::from_bits(bits) * 8.0) as u64;
+            let step = ((f64::from_bits(bits + 1) - f64::from_bits(bits)) * 8.0) as u64;
+            let mid = eighths + step / 2 + u64::from(above);
+            let s = format!("{}.{:03}", mid / 8, (mid % 8) * 125);
+            prop_assert_eq!(parse_f64(s.as_bytes()).map(f64::to_bits), s.parse::<f64>().ok().map(f64::to_bits), "{}", s);
         }
 
         #[test]
