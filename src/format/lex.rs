@@ -394,6 +394,16 @@ pub const fn is_separator(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b',' | 0x0b | 0x0c)
 }
 
+/// Why [`Scanner::fill_numbers`] stopped short.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Shortfall {
+    /// The input ended after `found` numbers; `line` is the scanner's line
+    /// before it looked for the next one (where the last one was read).
+    Ended { found: usize, line: u32 },
+    /// A token is not a finite number.
+    Invalid(ParseError),
+}
+
 /// One token of the numeric part of a file, with its 1-based position.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Token<'a> {
@@ -524,6 +534,58 @@ impl<'a> Scanner<'a> {
             }
         }
         self.next_number_slow(expected)
+    }
+
+    /// Fills `out` with the next `out.len()` numbers, as that many
+    /// [`next_number`](Self::next_number) calls would (the same values, the
+    /// same errors, the scanner left in the same place).
+    ///
+    /// The candela table's loop: the cursor and the line count are locals,
+    /// written back only around the general path and at the end, so they stay
+    /// in registers; through `&mut self` every byte's step was a store.
+    pub(crate) fn fill_numbers(
+        &mut self,
+        out: &mut [f64],
+        expected: &'static str,
+    ) -> Result<(), Shortfall> {
+        let bytes = self.bytes;
+        let (mut pos, mut line, mut line_start) = (self.pos, self.line, self.line_start);
+        for (found, slot) in out.iter_mut().enumerate() {
+            let line_before = line;
+            while let Some(&b) = bytes.get(pos) {
+                if !is_separator(b) {
+                    break;
+                }
+                pos += 1;
+                if b == b'\n' {
+                    line = line.saturating_add(1);
+                    line_start = pos;
+                }
+            }
+            let rest = &bytes[pos..];
+            if let Some((value, len)) = decimal_prefix(rest) {
+                if rest.get(len).is_none_or(|&b| is_separator(b)) {
+                    pos += len;
+                    *slot = value;
+                    continue;
+                }
+            }
+            // The general path, on the scanner itself.
+            (self.pos, self.line, self.line_start) = (pos, line, line_start);
+            match self.next_number_slow(expected) {
+                Some(Ok(value)) => *slot = value,
+                Some(Err(e)) => return Err(Shortfall::Invalid(e)),
+                None => {
+                    return Err(Shortfall::Ended {
+                        found,
+                        line: line_before,
+                    });
+                }
+            }
+            (pos, line, line_start) = (self.pos, self.line, self.line_start);
+        }
+        (self.pos, self.line, self.line_start) = (pos, line, line_start);
+        Ok(())
     }
 
     /// The general path of [`next_number`](Self::next_number), kept out of
@@ -837,6 +899,48 @@ mod tests {
                     break;
                 }
             }
+        }
+
+        #[test]
+        fn fill_numbers_matches_next_number(
+            text in proptest::collection::vec(
+                prop_oneof![
+                    4 => proptest::sample::select(b"0123456789. ,\n\r\t".to_vec()),
+                    1 => any::<u8>(),
+                ], 0..60),
+            want in 0usize..12,
+            skip in 0usize..3,
+        ) {
+            // From a few numbers in (the table starts after the header's), a
+            // fill of `want` against `want` next_number calls: the same
+            // values, the same stop, the scanner in the same place after.
+            let mut filled = Scanner::new(&text, 3);
+            let mut stepped = Scanner::new(&text, 3);
+            for _ in 0..skip {
+                let _ = filled.next_number("n");
+                let _ = stepped.next_number("n");
+            }
+            let mut out = vec![f64::NAN; want];
+            let got = filled.fill_numbers(&mut out, "n");
+            let mut expected = Ok(());
+            let mut values = Vec::new();
+            for found in 0..want {
+                let line = stepped.line();
+                match stepped.next_number("n") {
+                    Some(Ok(v)) => values.push(v),
+                    Some(Err(e)) => { expected = Err(Shortfall::Invalid(e)); break; }
+                    None => { expected = Err(Shortfall::Ended { found, line }); break; }
+                }
+            }
+            prop_assert_eq!(&got, &expected, "{:?}", String::from_utf8_lossy(&text));
+            prop_assert_eq!(
+                out[..values.len()].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+            );
+            prop_assert_eq!(
+                (filled.pos, filled.line, filled.line_start),
+                (stepped.pos, stepped.line, stepped.line_start)
+            );
         }
 
         #[test]

@@ -366,20 +366,7 @@ fn read_numbers(
     // Filled in place (no capacity test a value, as `push` makes); the zeros
     // come from the allocator's zeroed pages.
     let mut values = vec![0.0; total];
-    for (found, slot) in values.iter_mut().enumerate() {
-        let line = s.line();
-        let Some(v) = s.next_number("candela value") else {
-            return Err(located(
-                line,
-                ParseErrorKind::CountMismatch {
-                    what: "candela values (the file ends early)",
-                    expected: total,
-                    found,
-                },
-            ));
-        };
-        *slot = v?;
-    }
+    read_table(&mut s, &mut values)?;
     // Counted after the loop, in a pass the compiler vectorises, rather than
     // one compare and add per value inside the scanner's loop.
     let negative = values.iter().filter(|v| **v < 0.0).count();
@@ -437,6 +424,22 @@ fn read_numbers(
     }
     warnings.extend(crate::metrics::table_warnings(&p));
     Ok(p.with_warnings(warnings))
+}
+
+/// Fills `values` with the candela table's numbers.
+fn read_table(s: &mut Scanner<'_>, values: &mut [f64]) -> Result<(), ParseError> {
+    s.fill_numbers(values, "candela value")
+        .map_err(|stop| match stop {
+            lex::Shortfall::Ended { found, line } => located(
+                line,
+                ParseErrorKind::CountMismatch {
+                    what: "candela values (the file ends early)",
+                    expected: values.len(),
+                    found,
+                },
+            ),
+            lex::Shortfall::Invalid(e) => e,
+        })
 }
 
 /// A factor of the candela scale (multiplier, ballast factor, 1986/1991
