@@ -632,22 +632,33 @@ fn read_values(
 ) -> Result<Vec<f64>, ParseError> {
     let ng = vertical.len();
     let total = horizontal.len() * ng;
-    // Bounded by what the rest of the file can hold, whatever the counts say.
-    let mut values = Vec::with_capacity(total.min(tokens.remaining_bytes() / 2 + 1));
-    for k in 0..total {
-        let Some(next) = tokens.next_plain_number() else {
-            let kind = ParseErrorKind::TruncatedTable {
-                expected: total,
-                found: k,
-                plane_deg: horizontal[k / ng],
-                angle_deg: vertical[k % ng],
-            };
-            return Err(error(tokens.line(), 0, kind));
-        };
-        values.push(match next {
-            Ok(v) => v,
-            Err(token) => number_token(token, "intensity")?,
-        });
+    // Bounded by what the rest of the file can hold (a number and a blank
+    // each), whatever the counts say; past that bound (a corrupt count) the
+    // slots come one at a time, until the input ends.
+    let mut values = vec![0.0; total.min(tokens.remaining_bytes() / 2 + 1)];
+    let mut k = 0;
+    while k < total {
+        if k == values.len() {
+            values.push(0.0);
+        }
+        let (read, stop) = tokens.fill_plain_numbers(&mut values[k..]);
+        k += read;
+        match stop {
+            Some(token) => {
+                values[k] = number_token(token, "intensity")?;
+                k += 1;
+            }
+            None if k < values.len() => {
+                let kind = ParseErrorKind::TruncatedTable {
+                    expected: total,
+                    found: k,
+                    plane_deg: horizontal[k / ng],
+                    angle_deg: vertical[k % ng],
+                };
+                return Err(error(tokens.line(), 0, kind));
+            }
+            None => {}
+        }
     }
     Ok(values)
 }

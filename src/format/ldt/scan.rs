@@ -204,12 +204,53 @@ impl<'a> Tokens<'a> {
     /// plain decimal (tokenized and converted in one pass), else `Err` with
     /// the token for [`parse_number`] and error reporting. `None` at the end.
     ///
-    /// The table loop's path: inlined, and without the position of
-    /// [`next_plain_number_at`](Self::next_plain_number_at) (the token of a
-    /// refusal carries its own).
-    #[inline(always)]
+    /// What [`fill_plain_numbers`](Self::fill_plain_numbers) does value by
+    /// value, kept as its oracle in the tests.
+    #[cfg(test)]
     pub(super) fn next_plain_number(&mut self) -> Option<Result<f64, Token<'a>>> {
         self.skip_space().then(|| self.plain_number_here())
+    }
+
+    /// Reads plain decimals into `out`, from its front, as repeated
+    /// [`next_plain_number`](Self::next_plain_number) calls would, and returns
+    /// how many it read: with the token that stopped it (taken, for the
+    /// general parser), or `None` when `out` is full or the input ended.
+    ///
+    /// The intensity loop: the cursor and the line count are locals, written
+    /// back once, so they stay in registers (through `&mut self` every
+    /// blank's step was a store).
+    pub(super) fn fill_plain_numbers(&mut self, out: &mut [f64]) -> (usize, Option<Token<'a>>) {
+        let (bytes, newline) = (self.bytes, self.newline);
+        let (mut pos, mut line, mut line_start) = (self.pos, self.line, self.line_start);
+        let mut read = out.len();
+        for (k, slot) in out.iter_mut().enumerate() {
+            while pos < bytes.len() {
+                let b = bytes[pos];
+                if b == newline {
+                    line = line.saturating_add(1);
+                    line_start = pos + 1;
+                } else if !is_space(b) {
+                    break;
+                }
+                pos += 1;
+            }
+            if pos == bytes.len() {
+                read = k;
+                break;
+            }
+            let rest = &bytes[pos..];
+            if let Some((value, len)) = crate::format::lex::decimal_prefix(rest) {
+                if rest.get(len).is_none_or(|&b| is_space(b)) {
+                    pos += len;
+                    *slot = value;
+                    continue;
+                }
+            }
+            (self.pos, self.line, self.line_start) = (pos, line, line_start);
+            return (k, Some(self.take_token()));
+        }
+        (self.pos, self.line, self.line_start) = (pos, line, line_start);
+        (read, None)
     }
 
     /// [`next_plain_number`](Self::next_plain_number) with the 1-based line
@@ -570,6 +611,45 @@ mod tests {
             assert_eq!(got, num(want), "{want}");
         }
         assert!(t.next_plain_number().is_none());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn fill_plain_numbers_matches_next_plain_number(
+            text in proptest::collection::vec(
+                proptest::prop_oneof![
+                    4 => proptest::sample::select(b"0123456789. ,\n\r\t".to_vec()),
+                    1 => proptest::prelude::any::<u8>(),
+                ], 0..60),
+            want in 0usize..12,
+        ) {
+            // `want` values by the fill against one call at a time: the same
+            // values, the same stopping token, the same position after.
+            let mut filled = Lines::new(&text).into_tokens();
+            let mut stepped = filled.clone();
+            let mut out = vec![f64::NAN; want];
+            let (read, stop) = filled.fill_plain_numbers(&mut out);
+            let mut values = Vec::new();
+            let mut expected_stop = None;
+            while values.len() < want {
+                match stepped.next_plain_number() {
+                    Some(Ok(v)) => values.push(v),
+                    Some(Err(token)) => { expected_stop = Some(token); break; }
+                    None => break,
+                }
+            }
+            proptest::prop_assert_eq!(read, values.len());
+            proptest::prop_assert_eq!(
+                out[..read].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+            );
+            let key = |t: Option<Token<'_>>| t.map(|t| (t.text.to_vec(), t.line, t.column));
+            proptest::prop_assert_eq!(key(stop), key(expected_stop));
+            proptest::prop_assert_eq!(
+                (filled.pos, filled.line, filled.line_start),
+                (stepped.pos, stepped.line, stepped.line_start)
+            );
+        }
     }
 
     #[test]
