@@ -391,8 +391,20 @@ fn push_scaled(out: &mut String, m: f64, k: usize) {
 #[inline]
 #[must_use]
 pub const fn is_separator(b: u8) -> bool {
-    matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b',' | 0x0b | 0x0c)
+    SEPARATORS[b as usize]
 }
+
+/// [`is_separator`] of every byte: one load instead of a chain of compares
+/// in the table loops, where it is asked twice a value.
+const SEPARATORS: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut b = 0;
+    while b < 256 {
+        table[b] = matches!(b as u8, b' ' | b'\t' | b'\r' | b'\n' | b',' | 0x0b | 0x0c);
+        b += 1;
+    }
+    table
+};
 
 /// Why [`Scanner::fill_numbers`] stopped short.
 #[derive(Debug, Clone, PartialEq)]
@@ -537,41 +549,56 @@ impl<'a> Scanner<'a> {
     }
 
     /// Fills `out` with the next `out.len()` numbers, as that many
-    /// [`next_number`](Self::next_number) calls would (the same values, the
-    /// same errors, the scanner left in the same place).
+    /// [`next_number`](Self::next_number) calls would: the same values, the
+    /// same errors, and the scanner before the same next token (it may stand
+    /// past the separator after the last value).
     ///
-    /// The candela table's loop: the cursor and the line count are locals,
-    /// written back only around the general path and at the end, so they stay
-    /// in registers; through `&mut self` every byte's step was a store.
+    /// The candela table's loop: the cursor is a local, written back only
+    /// around the general path and at the end, so it stays in a register
+    /// (through `&mut self` every byte's step was a store), and the lines are
+    /// counted then, over the bytes passed, rather than at every separator.
     pub(crate) fn fill_numbers(
         &mut self,
         out: &mut [f64],
         expected: &'static str,
     ) -> Result<(), Shortfall> {
         let bytes = self.bytes;
-        let (mut pos, mut line, mut line_start) = (self.pos, self.line, self.line_start);
+        let mut pos = self.pos;
+        // Where the last value ended: `line()` before the next one is the
+        // line there (the separator taken with it may be a line break).
+        let mut value_end = pos;
         for (found, slot) in out.iter_mut().enumerate() {
-            let line_before = line;
             while let Some(&b) = bytes.get(pos) {
                 if !is_separator(b) {
                     break;
                 }
                 pos += 1;
-                if b == b'\n' {
-                    line = line.saturating_add(1);
-                    line_start = pos;
-                }
             }
             let rest = &bytes[pos..];
             if let Some((value, len)) = decimal_prefix(rest) {
-                if rest.get(len).is_none_or(|&b| is_separator(b)) {
-                    pos += len;
-                    *slot = value;
-                    continue;
+                match rest.get(len) {
+                    // The separator that ends the value is taken with it:
+                    // the next value usually follows it at once.
+                    Some(&b) if is_separator(b) => {
+                        value_end = pos + len;
+                        pos += len + 1;
+                        *slot = value;
+                        continue;
+                    }
+                    None => {
+                        pos += len;
+                        value_end = pos;
+                        *slot = value;
+                        continue;
+                    }
+                    Some(_) => {}
                 }
             }
-            // The general path, on the scanner itself.
-            (self.pos, self.line, self.line_start) = (pos, line, line_start);
+            // The general path, on the scanner itself, its lines counted up
+            // to here first.
+            self.count_lines_to(value_end);
+            let line_before = self.line;
+            self.count_lines_to(pos);
             match self.next_number_slow(expected) {
                 Some(Ok(value)) => *slot = value,
                 Some(Err(e)) => return Err(Shortfall::Invalid(e)),
@@ -582,10 +609,38 @@ impl<'a> Scanner<'a> {
                     });
                 }
             }
-            (pos, line, line_start) = (self.pos, self.line, self.line_start);
+            pos = self.pos;
+            value_end = pos;
         }
-        (self.pos, self.line, self.line_start) = (pos, line, line_start);
+        self.count_lines_to(pos);
         Ok(())
+    }
+
+    /// Moves the cursor forward to `to`, counting the line breaks on the way
+    /// (one pass the compiler vectorises, instead of a test a separator).
+    fn count_lines_to(&mut self, to: usize) {
+        let span = &self.bytes[self.pos..to];
+        // Counted in bytes per 255-byte block (which cannot overflow), so
+        // that the compares and adds run sixteen or thirty-two at a time.
+        let breaks: usize = span
+            .chunks(255)
+            .map(|block| {
+                let n = block
+                    .iter()
+                    .fold(0u8, |n, &b| n.wrapping_add(u8::from(b == b'\n')));
+                usize::from(n)
+            })
+            .sum();
+        if breaks > 0 {
+            self.line = self
+                .line
+                .saturating_add(u32::try_from(breaks).unwrap_or(u32::MAX));
+            // Back from the end, only as far as the last break (each byte is
+            // passed once over a whole table: the spans do not overlap).
+            let last = span.iter().rposition(|&b| b == b'\n').unwrap_or(0);
+            self.line_start = self.pos + last + 1;
+        }
+        self.pos = to;
     }
 
     /// The general path of [`next_number`](Self::next_number), kept out of
@@ -853,6 +908,70 @@ mod tests {
         );
     }
 
+    /// From `skip` numbers in (the table starts after the header's), a fill
+    /// of `want` against `want` `next_number` calls: the same values, the
+    /// same stop, and the scanner before the same next token.
+    fn fill_agrees(text: &[u8], skip: usize, want: usize) -> Result<(), String> {
+        let mut filled = Scanner::new(text, 3);
+        let mut stepped = Scanner::new(text, 3);
+        for _ in 0..skip {
+            let _ = filled.next_number("n");
+            let _ = stepped.next_number("n");
+        }
+        let mut out = vec![f64::NAN; want];
+        let got = filled.fill_numbers(&mut out, "n");
+        let mut expected = Ok(());
+        let mut values = Vec::new();
+        for found in 0..want {
+            let line = stepped.line();
+            match stepped.next_number("n") {
+                Some(Ok(v)) => values.push(v),
+                Some(Err(e)) => {
+                    expected = Err(Shortfall::Invalid(e));
+                    break;
+                }
+                None => {
+                    expected = Err(Shortfall::Ended { found, line });
+                    break;
+                }
+            }
+        }
+        let bits = |v: &[f64]| v.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        if got != expected || bits(&out[..values.len()]) != bits(&values) {
+            return Err(format!(
+                "{got:?} vs {expected:?} on {:?}",
+                String::from_utf8_lossy(text)
+            ));
+        }
+        // The fill may have taken the separator after its last value.
+        if got.is_ok() {
+            filled.skip_separators();
+            stepped.skip_separators();
+        }
+        let at = |s: &Scanner<'_>| (s.pos, s.line, s.line_start);
+        if at(&filled) != at(&stepped) {
+            return Err(format!("at {:?} vs {:?}", at(&filled), at(&stepped)));
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn fill_numbers_counts_lines_over_long_spans() {
+        // Line breaks counted in blocks of 255 bytes: a table of many lines,
+        // cut short, with an odd token (the general path) and an error in it.
+        let mut text = String::new();
+        for k in 0..900 {
+            text.push_str(if k % 7 == 6 { "12.5\r\n" } else { "0.25 " });
+        }
+        text.push_str("1e3 7\n\n");
+        let len = text.split_ascii_whitespace().count();
+        for want in [1, 299, 300, len - 1, len, len + 1] {
+            fill_agrees(text.as_bytes(), 0, want).unwrap();
+        }
+        let bad = text.replace("1e3", "1x3");
+        fill_agrees(bad.as_bytes(), 2, len).unwrap();
+    }
+
     proptest! {
         #[test]
         fn parse_matches_std_on_decimals(m in 0u64..10_000_000_000, k in 0usize..12, neg: bool) {
@@ -911,36 +1030,7 @@ mod tests {
             want in 0usize..12,
             skip in 0usize..3,
         ) {
-            // From a few numbers in (the table starts after the header's), a
-            // fill of `want` against `want` next_number calls: the same
-            // values, the same stop, the scanner in the same place after.
-            let mut filled = Scanner::new(&text, 3);
-            let mut stepped = Scanner::new(&text, 3);
-            for _ in 0..skip {
-                let _ = filled.next_number("n");
-                let _ = stepped.next_number("n");
-            }
-            let mut out = vec![f64::NAN; want];
-            let got = filled.fill_numbers(&mut out, "n");
-            let mut expected = Ok(());
-            let mut values = Vec::new();
-            for found in 0..want {
-                let line = stepped.line();
-                match stepped.next_number("n") {
-                    Some(Ok(v)) => values.push(v),
-                    Some(Err(e)) => { expected = Err(Shortfall::Invalid(e)); break; }
-                    None => { expected = Err(Shortfall::Ended { found, line }); break; }
-                }
-            }
-            prop_assert_eq!(&got, &expected, "{:?}", String::from_utf8_lossy(&text));
-            prop_assert_eq!(
-                out[..values.len()].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
-                values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
-            );
-            prop_assert_eq!(
-                (filled.pos, filled.line, filled.line_start),
-                (stepped.pos, stepped.line, stepped.line_start)
-            );
+            fill_agrees(&text, skip, want).map_err(TestCaseError::fail)?;
         }
 
         #[test]
