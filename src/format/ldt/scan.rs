@@ -216,22 +216,16 @@ impl<'a> Tokens<'a> {
     /// how many it read: with the token that stopped it (taken, for the
     /// general parser), or `None` when `out` is full or the input ended.
     ///
-    /// The intensity loop: the cursor and the line count are locals, written
-    /// back once, so they stay in registers (through `&mut self` every
-    /// blank's step was a store).
+    /// The intensity loop: the cursor is a local, written back once, so it
+    /// stays in a register (through `&mut self` every blank's step was a
+    /// store), and the lines are counted then, over the bytes passed. The
+    /// cursor may stand past the blank after the last value.
     pub(super) fn fill_plain_numbers(&mut self, out: &mut [f64]) -> (usize, Option<Token<'a>>) {
-        let (bytes, newline) = (self.bytes, self.newline);
-        let (mut pos, mut line, mut line_start) = (self.pos, self.line, self.line_start);
+        let bytes = self.bytes;
+        let mut pos = self.pos;
         let mut read = out.len();
         for (k, slot) in out.iter_mut().enumerate() {
-            while pos < bytes.len() {
-                let b = bytes[pos];
-                if b == newline {
-                    line = line.saturating_add(1);
-                    line_start = pos + 1;
-                } else if !is_space(b) {
-                    break;
-                }
+            while pos < bytes.len() && is_space(bytes[pos]) {
                 pos += 1;
             }
             if pos == bytes.len() {
@@ -240,17 +234,52 @@ impl<'a> Tokens<'a> {
             }
             let rest = &bytes[pos..];
             if let Some((value, len)) = crate::format::lex::decimal_prefix(rest) {
-                if rest.get(len).is_none_or(|&b| is_space(b)) {
-                    pos += len;
-                    *slot = value;
-                    continue;
+                match rest.get(len) {
+                    // The blank after the value is taken with it.
+                    Some(&b) if is_space(b) => {
+                        pos += len + 1;
+                        *slot = value;
+                        continue;
+                    }
+                    None => {
+                        pos += len;
+                        *slot = value;
+                        continue;
+                    }
+                    Some(_) => {}
                 }
             }
-            (self.pos, self.line, self.line_start) = (pos, line, line_start);
+            self.count_lines_to(pos);
             return (k, Some(self.take_token()));
         }
-        (self.pos, self.line, self.line_start) = (pos, line, line_start);
+        self.count_lines_to(pos);
         (read, None)
+    }
+
+    /// Moves the cursor forward to `to`, counting the line breaks on the way
+    /// (in 255-byte blocks the compiler vectorises, instead of a test a
+    /// blank).
+    fn count_lines_to(&mut self, to: usize) {
+        let span = &self.bytes[self.pos..to];
+        let newline = self.newline;
+        let breaks: usize = span
+            .chunks(255)
+            .map(|block| {
+                let n = block
+                    .iter()
+                    .fold(0u8, |n, &b| n.wrapping_add(u8::from(b == newline)));
+                usize::from(n)
+            })
+            .sum();
+        if breaks > 0 {
+            self.line = self
+                .line
+                .saturating_add(u32::try_from(breaks).unwrap_or(u32::MAX));
+            // Back from the end only as far as the last break.
+            let last = span.iter().rposition(|&b| b == newline).unwrap_or(0);
+            self.line_start = self.pos + last + 1;
+        }
+        self.pos = to;
     }
 
     /// [`next_plain_number`](Self::next_plain_number) with the 1-based line
@@ -290,8 +319,20 @@ impl<'a> Tokens<'a> {
 /// ASCII whitespace as EULUMDAT writers use it (space, tab, CR, LF, VT, FF).
 #[inline]
 fn is_space(b: u8) -> bool {
-    matches!(b, b' ' | b'\t' | b'\r' | b'\n' | 0x0b | 0x0c)
+    SPACES[usize::from(b)]
 }
+
+/// [`is_space`] of every byte: one load instead of a chain of compares in
+/// the intensity loop, where it is asked twice a value.
+const SPACES: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut b = 0;
+    while b < 256 {
+        table[b] = matches!(b as u8, b' ' | b'\t' | b'\r' | b'\n' | 0x0b | 0x0c);
+        b += 1;
+    }
+    table
+};
 
 /// Why a token is not a number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -624,7 +665,7 @@ mod tests {
             want in 0usize..12,
         ) {
             // `want` values by the fill against one call at a time: the same
-            // values, the same stopping token, the same position after.
+            // values, the same stopping token, the same next token after.
             let mut filled = Lines::new(&text).into_tokens();
             let mut stepped = filled.clone();
             let mut out = vec![f64::NAN; want];
@@ -645,6 +686,10 @@ mod tests {
             );
             let key = |t: Option<Token<'_>>| t.map(|t| (t.text.to_vec(), t.line, t.column));
             proptest::prop_assert_eq!(key(stop), key(expected_stop));
+            // Before the same next token (the fill may have taken the blank
+            // after its last value).
+            filled.skip_space();
+            stepped.skip_space();
             proptest::prop_assert_eq!(
                 (filled.pos, filled.line, filled.line_start),
                 (stepped.pos, stepped.line, stepped.line_start)
