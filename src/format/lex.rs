@@ -406,6 +406,28 @@ const SEPARATORS: [bool; 256] = {
     table
 };
 
+/// How many `newline` bytes `span` holds (saturated to `u32`) and where the
+/// last one is; `None` when it holds none. What the table loops' bulk line
+/// counts share.
+///
+/// Counted in bytes per 255-byte block (which cannot overflow), so that the
+/// compares and adds run sixteen or thirty-two at a time; the last break is
+/// searched back from the end, only as far as it (the loops' spans do not
+/// overlap, so each byte of a table is passed once).
+pub(crate) fn line_breaks(span: &[u8], newline: u8) -> Option<(u32, usize)> {
+    let breaks: usize = span
+        .chunks(255)
+        .map(|block| {
+            let n = block
+                .iter()
+                .fold(0u8, |n, &b| n.wrapping_add(u8::from(b == newline)));
+            usize::from(n)
+        })
+        .sum();
+    let last = span.iter().rposition(|&b| b == newline)?;
+    Some((u32::try_from(breaks).unwrap_or(u32::MAX), last))
+}
+
 /// Why [`Scanner::fill_numbers`] stopped short.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Shortfall {
@@ -619,25 +641,8 @@ impl<'a> Scanner<'a> {
     /// Moves the cursor forward to `to`, counting the line breaks on the way
     /// (one pass the compiler vectorises, instead of a test a separator).
     fn count_lines_to(&mut self, to: usize) {
-        let span = &self.bytes[self.pos..to];
-        // Counted in bytes per 255-byte block (which cannot overflow), so
-        // that the compares and adds run sixteen or thirty-two at a time.
-        let breaks: usize = span
-            .chunks(255)
-            .map(|block| {
-                let n = block
-                    .iter()
-                    .fold(0u8, |n, &b| n.wrapping_add(u8::from(b == b'\n')));
-                usize::from(n)
-            })
-            .sum();
-        if breaks > 0 {
-            self.line = self
-                .line
-                .saturating_add(u32::try_from(breaks).unwrap_or(u32::MAX));
-            // Back from the end, only as far as the last break (each byte is
-            // passed once over a whole table: the spans do not overlap).
-            let last = span.iter().rposition(|&b| b == b'\n').unwrap_or(0);
+        if let Some((breaks, last)) = line_breaks(&self.bytes[self.pos..to], b'\n') {
+            self.line = self.line.saturating_add(breaks);
             self.line_start = self.pos + last + 1;
         }
         self.pos = to;

@@ -257,26 +257,12 @@ impl<'a> Tokens<'a> {
     }
 
     /// Moves the cursor forward to `to`, counting the line breaks on the way
-    /// (in 255-byte blocks the compiler vectorises, instead of a test a
-    /// blank).
+    /// ([`lex::line_breaks`](crate::format::lex::line_breaks), instead of a
+    /// test a blank).
     fn count_lines_to(&mut self, to: usize) {
         let span = &self.bytes[self.pos..to];
-        let newline = self.newline;
-        let breaks: usize = span
-            .chunks(255)
-            .map(|block| {
-                let n = block
-                    .iter()
-                    .fold(0u8, |n, &b| n.wrapping_add(u8::from(b == newline)));
-                usize::from(n)
-            })
-            .sum();
-        if breaks > 0 {
-            self.line = self
-                .line
-                .saturating_add(u32::try_from(breaks).unwrap_or(u32::MAX));
-            // Back from the end only as far as the last break.
-            let last = span.iter().rposition(|&b| b == newline).unwrap_or(0);
+        if let Some((breaks, last)) = crate::format::lex::line_breaks(span, self.newline) {
+            self.line = self.line.saturating_add(breaks);
             self.line_start = self.pos + last + 1;
         }
         self.pos = to;
