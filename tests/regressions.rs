@@ -20,6 +20,12 @@ use gonio::model::{Format, IesVersion};
 /// a loaded machine; allocating and filling 10¹⁰ values would.
 const QUICK: Duration = Duration::from_secs(2);
 
+/// Bound for "linear in a 10 MB input": about 1 s in a debug build on the
+/// 2-core machine; a debug-only slowdown (a `const` lookup table copied per
+/// byte) once made it 2.4 s under CI's parallel test run, past a 2 s bound.
+/// A pass quadratic in the token's length would take hours.
+const LINEAR: Duration = Duration::from_secs(20);
+
 fn regression_files() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/regressions");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -212,7 +218,7 @@ fn a_ten_megabyte_line_of_digits_is_handled() {
     // 7.77…e10485759 overflows: refused as not finite, at its line.
     let start = Instant::now();
     let e = gonio::parse(&with_value(&digits), Format::Ies).unwrap_err();
-    assert!(start.elapsed() < QUICK, "took {:?}", start.elapsed());
+    assert!(start.elapsed() < LINEAR, "took {:?}", start.elapsed());
     assert!(matches!(e.kind, ParseErrorKind::NotFinite { .. }), "{e}");
     assert_eq!((e.line, e.column), (8, 1), "{e}");
 
@@ -221,7 +227,7 @@ fn a_ten_megabyte_line_of_digits_is_handled() {
     fraction.extend_from_slice(&digits);
     let start = Instant::now();
     let p = gonio::parse(&with_value(&fraction), Format::Ies).expect("a long fraction reads");
-    assert!(start.elapsed() < QUICK, "took {:?}", start.elapsed());
+    assert!(start.elapsed() < LINEAR, "took {:?}", start.elapsed());
     assert_eq!(
         p.values()[0],
         7.0 / 9.0,

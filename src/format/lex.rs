@@ -396,7 +396,7 @@ pub const fn is_separator(b: u8) -> bool {
 
 /// [`is_separator`] of every byte: one load instead of a chain of compares
 /// in the table loops, where it is asked twice a value.
-const SEPARATORS: [bool; 256] = {
+static SEPARATORS: [bool; 256] = {
     let mut table = [false; 256];
     let mut b = 0;
     while b < 256 {

@@ -310,7 +310,7 @@ fn is_space(b: u8) -> bool {
 
 /// [`is_space`] of every byte: one load instead of a chain of compares in
 /// the intensity loop, where it is asked twice a value.
-const SPACES: [bool; 256] = {
+static SPACES: [bool; 256] = {
     let mut table = [false; 256];
     let mut b = 0;
     while b < 256 {
