@@ -47,14 +47,18 @@
 //!
 //! # Cost
 //!
-//! The integral is a weighted sum Σⱼ wⱼ Σₖ eₖ · max(Iⱼₖ, 0): the vertical
-//! weights eₖ are computed once per call from the cosines of the vertical
-//! angles, in a fixed stack buffer (no allocation, no trigonometry per value),
-//! and the plane weights wⱼ are a few additions each. A band of a type C
-//! table (a hemisphere, a CIE cone, a zone) takes the whole sphere's weights
-//! inside it and 0 outside: only the angles next to its two edges are clipped.
+//! The integral is a weighted sum Σⱼ wⱼ Σₖ eₖ · max(Iⱼₖ, 0), with no
+//! allocation and no trigonometry per call. For type C the cosines of the
+//! vertical angles and the whole sphere's weights eₖ are made once, with the
+//! [`Photometry`] (they depend on its angles alone), so a call is the dot
+//! products; for types B and A the weights are computed per call, in a fixed
+//! stack buffer. The plane weights wⱼ are a few additions each. A band of a
+//! type C table (a hemisphere, a CIE cone, a zone) takes the whole sphere's
+//! weights inside it and 0 outside: only the angles next to its two edges
+//! are clipped, into the stack buffer.
 
 use crate::model::CandelaTable;
+use crate::model::vertical::Span;
 use std::f64::consts::TAU;
 
 use crate::error::{Warning, WarningCode};
@@ -166,7 +170,6 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         }
     };
 
-    let only_all = bands.iter().all(Band::is_all);
     // Type C: each band's first angle ≥ lo and first > hi, for `c_band_weights`.
     let edges = bands.map(|band| {
         if band.is_all() || ty != PhotometricType::C {
@@ -180,47 +183,32 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
     });
     let mut total = [0.0; Z];
     let mut weights = [[0.0f64; CHUNK]; Z];
-    // Type C: the whole sphere's weights of the chunk, for the other bands
-    // (not even zeroed when every band is the whole sphere).
-    let mut all_row = (ty == PhotometricType::C && !only_all).then_some([0.0f64; CHUNK]);
-    let mut cosines = [0.0f64; CHUNK + 2];
+    // Type C: the cosines and the whole sphere's weights, made with the
+    // photometry; the whole sphere's band reads its weights from there.
+    let zonal = p.vertical_weights();
+    let from_all = bands.map(|band| ty == PhotometricType::C && band.is_all());
+    let cos_at = |k: usize| zonal.cosine(k);
     let mut start = 0;
     while start < nv {
         let len = CHUNK.min(nv - start);
-        // cosines[i] = cos v[start - 1 + i] for the angles this chunk touches.
-        if ty == PhotometricType::C {
-            let first = start.saturating_sub(1);
-            let last = (start + len).min(nv - 1);
-            // γ outside 0–180 is not a direction: clamping makes its
-            // intervals weigh 0 instead of negative.
-            cos_deg_clamped_into(&v[first..=last], &mut cosines[first + 1 - start..]);
-        }
-        let cos_at = |k: usize| cosines[k + 1 - start];
         // The index range of non-zero weights per band, so that narrow zones
         // cost only their own width.
         let mut live = [(0usize, 0usize); Z];
-        // Type C: the whole sphere's weights of this chunk, once; every band
-        // takes them where it holds both intervals next to an angle.
-        let all_live = match &mut all_row {
-            Some(all_row) => all_weights(&cosines[..len + 2], start, nv, &mut all_row[..len]),
-            None => (0, 0),
+        let whole = if ty == PhotometricType::C {
+            zonal.span(start, len)
+        } else {
+            Span::default()
         };
         for (((row, band), live), &edges) in
             weights.iter_mut().zip(bands).zip(&mut live).zip(&edges)
         {
             if ty == PhotometricType::C {
-                // `all_row` is `None` only when every band is the whole sphere.
-                *live = match (&all_row, band.is_all()) {
-                    (Some(all_row), false) => {
-                        let all = &all_row[..len];
-                        c_band_weights(band, edges, v, &cos_at, start, all, &mut row[..len])
-                    }
-                    // The whole sphere next to other bands: the row already made.
-                    (Some(all_row), true) => {
-                        row[..len].copy_from_slice(&all_row[..len]);
-                        all_live
-                    }
-                    (None, _) => all_weights(&cosines[..len + 2], start, nv, &mut row[..len]),
+                // Every band takes the whole sphere's weights where it holds
+                // both intervals next to an angle.
+                *live = if band.is_all() {
+                    whole.live
+                } else {
+                    c_band_weights(band, edges, v, &cos_at, start, whole, &mut row[..len])
                 };
                 continue;
             }
@@ -260,7 +248,11 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                     continue;
                 }
                 let plane = &plane[lo..hi];
-                let e = &weights[z][lo..hi];
+                let e = if from_all[z] {
+                    &whole.weights[lo..hi]
+                } else {
+                    &weights[z][lo..hi]
+                };
                 // Four accumulators: the sum is latency-bound otherwise.
                 let mut acc = [0.0f64; 4];
                 let mut pc = plane.chunks_exact(4);
@@ -282,54 +274,6 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
     total
 }
 
-/// The type C vertical weights of [`Band::ALL`] for the angles
-/// `start..start + row.len()` of `nv`, from their cosines (`cosines[i]` is
-/// the cosine of angle `start − 1 + i`), and the range of non-zero weights:
-/// what the general loop of [`integrate`] computes, by the same operations
-/// (so the same bits), without its clipping tests. Every interval of finite
-/// angles lies in the band, so [`Band::c_interval`] gives ½(cos γ₁ − cos γ₂)
-/// to both of its ends; the interior loop is free of branches.
-fn all_weights(cosines: &[f64], start: usize, nv: usize, row: &mut [f64]) -> (usize, usize) {
-    let len = row.len();
-    let half = |a: f64, b: f64| 0.5 * (a - b);
-    let weight = |i: usize| {
-        let k = start + i;
-        let mut e = 0.0;
-        if k > 0 {
-            e += half(cosines[i], cosines[i + 1]);
-        }
-        if k + 1 < nv {
-            e += half(cosines[i + 1], cosines[i + 2]);
-        }
-        e
-    };
-    // The first and last angles of the table have one interval; the others two.
-    let first = usize::from(start == 0).min(len);
-    let last = if start + len == nv { len - 1 } else { len };
-    let last = last.max(first);
-    for (i, slot) in row.iter_mut().enumerate().take(first) {
-        *slot = weight(i);
-    }
-    for ((slot, c), i) in row[first..last]
-        .iter_mut()
-        .zip(cosines[first..].windows(3))
-        .zip(first..)
-    {
-        debug_assert!(start + i > 0 && start + i + 1 < nv);
-        *slot = (0.0 + half(c[0], c[1])) + half(c[1], c[2]);
-    }
-    for (i, slot) in row.iter_mut().enumerate().skip(last) {
-        *slot = weight(i);
-    }
-    match (
-        row.iter().position(|&e| e != 0.0),
-        row.iter().rposition(|&e| e != 0.0),
-    ) {
-        (Some(lo), Some(hi)) => (lo, hi + 1),
-        _ => (0, 0),
-    }
-}
-
 /// The type C weights of `band` for the angles `start..start + row.len()`
 /// of `v` and the range of non-zero ones: what [`clipped_c_weight`] gives
 /// every angle, with the same bits, but with its clipping tests only for the
@@ -346,9 +290,10 @@ fn c_band_weights(
     v: &[f64],
     cos_at: &impl Fn(usize) -> f64,
     start: usize,
-    all: &[f64],
+    whole: Span<'_>,
     row: &mut [f64],
 ) -> (usize, usize) {
+    let all = whole.weights;
     let len = row.len();
     // Angle k as an index into the chunk, clamped to it.
     let local = |k: usize| k.saturating_sub(start).min(len);
@@ -365,6 +310,26 @@ fn c_band_weights(
     row[w0..w1].copy_from_slice(&all[w0..w1]);
     for i in (g0..w0).chain(w1..g1) {
         row[i] = clipped_c_weight(band, v, cos_at, start + i);
+    }
+    if whole.gapless {
+        let (lo, hi) = whole.live;
+        // The non-zero weights of `all` are exactly lo..hi, so those of
+        // w0..w1 are its part of that range: only the clipped angles at
+        // either end are looked at.
+        let (i0, i1) = (lo.max(w0), hi.min(w1));
+        let first = (g0..w0)
+            .find(|&i| row[i] != 0.0)
+            .or((i0 < i1).then_some(i0))
+            .or_else(|| (w1..g1).find(|&i| row[i] != 0.0));
+        let last = (w1..g1)
+            .rev()
+            .find(|&i| row[i] != 0.0)
+            .or((i0 < i1).then(|| i1 - 1))
+            .or_else(|| (g0..w0).rev().find(|&i| row[i] != 0.0));
+        return match (first, last) {
+            (Some(first), Some(last)) => (first, last + 1),
+            _ => (0, 0),
+        };
     }
     let span = &row[g0..g1];
     match (
@@ -389,114 +354,6 @@ fn clipped_c_weight(band: &Band, v: &[f64], cos_at: &impl Fn(usize) -> f64, k: u
         e += band.c_interval(v[k], v[k + 1], cos_at(k), cos_at(k + 1)).0;
     }
     e
-}
-
-/// cos γ for γ in [0, 180] degrees, within an ulp of libm's, without its
-/// general range reduction (which made the cosines most of the cost of a
-/// small table: 361 `cos` calls are about 4 µs, the dot product 0.2 µs).
-///
-/// Method: γ = 90q + r with q the nearest of {0, 1, 2} to γ/90 and |r| ≤ 45° (the
-/// subtraction is exact), x = r in radians, then cos x, −sin x or −cos x by
-/// the kernel polynomials of fdlibm/musl (`__cos`, `__sin`: |error| < 1 ulp
-/// on |x| ≤ π/4). Reducing in degrees also avoids the rounding of converting
-/// γ itself to radians.
-#[inline]
-// The kernel coefficients as fdlibm publishes them.
-#[allow(clippy::excessive_precision)]
-const fn cos_deg_0_180(gamma: f64) -> f64 {
-    const S1: f64 = -1.666_666_666_666_663_24e-1;
-    const S2: f64 = 8.333_333_333_322_489_46e-3;
-    const S3: f64 = -1.984_126_982_985_794_93e-4;
-    const S4: f64 = 2.755_731_370_707_006_77e-6;
-    const S5: f64 = -2.505_076_025_340_686_34e-8;
-    const S6: f64 = 1.589_690_995_211_550_10e-10;
-    const C1: f64 = 4.166_666_666_666_660_19e-2;
-    const C2: f64 = -1.388_888_888_887_410_96e-3;
-    const C3: f64 = 2.480_158_728_947_672_94e-5;
-    const C4: f64 = -2.755_731_435_139_066_33e-7;
-    const C5: f64 = 2.087_572_321_298_174_83e-9;
-    const C6: f64 = -1.135_964_755_778_819_48e-11;
-    // By comparisons, not `round` (a libm call without SSE4.1).
-    let q = if gamma < 45.0 {
-        0.0
-    } else if gamma < 135.0 {
-        1.0
-    } else {
-        2.0
-    };
-    let x = (gamma - 90.0 * q).to_radians();
-    let z = x * x;
-    let w = z * z;
-    if q == 1.0 {
-        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-        -(x + z * x * (S1 + z * r))
-    } else {
-        let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-        let hz = 0.5 * z;
-        let one = 1.0 - hz;
-        let c = one + (((1.0 - one) - hz) + z * r);
-        if q == 0.0 { c } else { -c }
-    }
-}
-
-/// Table steps per degree of [`COS_TABLE`].
-const COS_TABLE_STEPS: usize = 10;
-
-/// (γ, [`cos_deg_0_180`]\(γ)) for γ at every tenth of a degree of [0, 180],
-/// computed at compile time by the same function (floating-point arithmetic
-/// is IEEE round-to-nearest in `const` evaluation too, so the entries are the
-/// bits the function gives at run time). γ is stored beside its cosine (the
-/// f64 nearest k/10, as a file's "0.1" parses) so that a hit is checked by
-/// one comparison and one cache line.
-static COS_TABLE: [(f64, f64); 180 * COS_TABLE_STEPS + 1] = cos_table();
-
-const fn cos_table() -> [(f64, f64); 180 * COS_TABLE_STEPS + 1] {
-    let mut t = [(0.0, 0.0); 180 * COS_TABLE_STEPS + 1];
-    let mut k = 0;
-    while k < t.len() {
-        let g = k as f64 / COS_TABLE_STEPS as f64;
-        t[k] = (g, cos_deg_0_180(g));
-        k += 1;
-    }
-    t
-}
-
-/// [`cos_deg_0_180`] (the same bits), from [`COS_TABLE`] when γ is a tenth of
-/// a degree, as the vertical angles of nearly every file are: on a
-/// 361-angle plane the polynomial was most of the flux's cost.
-#[inline]
-fn cos_deg(gamma: f64) -> f64 {
-    // The nearest tenth by the rounding of the addition (no saturating
-    // conversion); γ in [0, 180] gives k ≤ 1800, NaN some k that misses.
-    let k = (gamma * COS_TABLE_STEPS as f64 + crate::geometry::ROUND_MAGIC).to_bits() as u32;
-    match COS_TABLE.get(k as usize) {
-        Some(&(g, c)) if g == gamma => c,
-        _ => cos_deg_0_180(gamma),
-    }
-}
-
-/// [`cos_deg`] of every angle clamped into [0, 180], into `out` (the same
-/// bits): the table entries first, in one pass without a branch (loads,
-/// compares and selects), then, only if some angle is not a tenth of a
-/// degree, [`cos_deg`] of every angle again (the table where it hits, the
-/// polynomial where it does not).
-fn cos_deg_clamped_into(angles: &[f64], out: &mut [f64]) {
-    let mut all_hit = true;
-    for (o, &g) in out.iter_mut().zip(angles) {
-        let g = g.clamp(0.0, 180.0);
-        // As in `cos_deg`; an index past the table (NaN) reads its last
-        // entry, which then misses.
-        let k = (g * COS_TABLE_STEPS as f64 + crate::geometry::ROUND_MAGIC).to_bits() as u32;
-        let (tg, tc) = COS_TABLE[(k as usize).min(COS_TABLE.len() - 1)];
-        let hit = tg == g;
-        all_hit &= hit;
-        *o = tc;
-    }
-    if !all_hit {
-        for (o, &g) in out.iter_mut().zip(angles) {
-            *o = cos_deg(g.clamp(0.0, 180.0));
-        }
-    }
 }
 
 /// A type A table transposed into type B (H ↔ V), whose directions are the
@@ -848,6 +705,7 @@ pub fn check_ldt_ratios(p: &Photometry) -> Vec<Warning> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::vertical::{all_weights, cos_deg};
     use crate::model::{Isym, Ityp, LampLumens, LdtHeader, LdtLampSet};
     use crate::synth::{self, HorizontalRange, Layout};
     use proptest::prelude::*;
@@ -857,42 +715,6 @@ mod tests {
     const LAYOUT_REL_EPS: f64 = 1e-9;
     /// Relative agreement with a closed form for steps ≤ 2.5° (the brief's 0.2 %).
     const CLOSED_FORM_REL_EPS: f64 = 2e-3;
-
-    #[test]
-    fn fast_cosine_matches_libm_within_two_ulp() {
-        // Every 1/1000 degree over [0, 180], the quadrant ends exactly, and
-        // awkward values near them.
-        let awkward = [
-            0.0,
-            45.0,
-            90.0,
-            135.0,
-            180.0,
-            44.999_999_999,
-            89.999_999_999_9,
-            1e-300,
-        ];
-        let grid = (0..=180_000).map(|k| f64::from(k) * 1e-3);
-        for g in grid.chain(awkward) {
-            let (got, want) = (cos_deg_0_180(g), g.to_radians().cos());
-            // Two ulp of 1 absolutely: the reference itself rounds γ to radians.
-            assert!(
-                (got - want).abs() <= 2.0 * f64::EPSILON,
-                "cos {g}°: {got} vs {want}"
-            );
-        }
-        assert_eq!(cos_deg_0_180(0.0), 1.0);
-        // The table gives the function's bits, on and off its tenths.
-        for k in 0..=18_000 {
-            for g in [f64::from(k) / 100.0, f64::from(k) * 0.01] {
-                assert_eq!(cos_deg(g).to_bits(), cos_deg_0_180(g).to_bits(), "{g}");
-            }
-        }
-        assert_eq!(cos_deg(0.1), cos_deg_0_180(0.1));
-        assert_eq!(cos_deg(180.0), -1.0);
-        assert_eq!(cos_deg_0_180(180.0), -1.0);
-        assert_eq!(cos_deg_0_180(90.0), 0.0);
-    }
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs().max(1e-300)
@@ -1447,13 +1269,22 @@ mod tests {
                 })
                 .collect();
             let mut all = vec![0.0; len];
-            all_weights(&cosines, start, nv, &mut all);
-            let mut row = vec![0.0; len];
+            let all_live = all_weights(&cosines, start, nv, &mut all);
+            // The range of the whole sphere's weights, when no zero is inside
+            // it (the short cut), and not given (the scan).
+            let gapless = all[all_live.0..all_live.1].iter().all(|&e| e != 0.0);
+            let whole = |gapless| Span { weights: &all, live: all_live, gapless };
             let edges = (
                 v.partition_point(|&x| x < lo),
                 v.partition_point(|&x| x <= hi),
             );
-            let live = c_band_weights(&band, edges, &v, &cos_at, start, &all, &mut row);
+            let mut scanned = vec![0.0; len];
+            let scanned_live =
+                c_band_weights(&band, edges, &v, &cos_at, start, whole(false), &mut scanned);
+            let mut row = vec![0.0; len];
+            let live = c_band_weights(&band, edges, &v, &cos_at, start, whole(gapless), &mut row);
+            prop_assert_eq!(&scanned, &row);
+            prop_assert_eq!(scanned_live, live);
             let want: Vec<f64> =
                 (start..start + len).map(|k| clipped_c_weight(&band, &v, &cos_at, k)).collect();
             let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();

@@ -20,6 +20,7 @@ use crate::error::{Error, ParseErrorKind, Result, Warning};
 mod ies;
 mod ldt;
 mod spectrum;
+pub(crate) mod vertical;
 
 pub use ies::{
     IesHeader, IesVersion, Keyword, LampLumens, Tilt, TiltGeometry, TiltTable, UnitsType,
@@ -226,6 +227,9 @@ pub struct Photometry {
     values: Vec<f64>,
     header: Header,
     warnings: Vec<crate::error::Warning>,
+    /// Derived from `vertical_angles` (type C), for the flux.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    vertical_weights: vertical::VerticalWeights,
 }
 
 impl PartialEq for Photometry {
@@ -332,6 +336,10 @@ impl Photometry {
         }
         check_candela_scale(&header, &values)
             .map_err(|m| Error::Table(ParseErrorKind::Other(m)))?;
+        let vertical_weights = match photometric_type {
+            PhotometricType::C => vertical::VerticalWeights::of_type_c(&vertical_angles),
+            PhotometricType::B | PhotometricType::A => vertical::VerticalWeights::default(),
+        };
         Ok(Photometry {
             photometric_type,
             vertical_angles,
@@ -339,6 +347,7 @@ impl Photometry {
             values,
             header,
             warnings: Vec::new(),
+            vertical_weights,
         })
     }
 
@@ -370,6 +379,12 @@ impl Photometry {
     #[must_use]
     pub fn vertical_angles(&self) -> &[f64] {
         &self.vertical_angles
+    }
+
+    /// The cosines and zonal weights of the vertical angles (type C; empty
+    /// otherwise), for the flux.
+    pub(crate) fn vertical_weights(&self) -> &vertical::VerticalWeights {
+        &self.vertical_weights
     }
 
     /// Horizontal angles of the stored planes (C for type C, H for B/A),
@@ -639,10 +654,22 @@ impl Photometry {
     /// [`Photometry::new`].
     pub fn replace_table(&mut self, table: CandelaTable) -> Result<()> {
         let p = Photometry::new(table, self.header.clone())?;
-        self.photometric_type = p.photometric_type;
-        self.vertical_angles = p.vertical_angles;
-        self.horizontal_angles = p.horizontal_angles;
-        self.values = p.values;
+        // Every field but the header and the warnings, named, so that a new
+        // one (like the derived weights) cannot be left behind.
+        let Photometry {
+            photometric_type,
+            vertical_angles,
+            horizontal_angles,
+            values,
+            header: _,
+            warnings: _,
+            vertical_weights,
+        } = p;
+        self.photometric_type = photometric_type;
+        self.vertical_angles = vertical_angles;
+        self.horizontal_angles = horizontal_angles;
+        self.values = values;
+        self.vertical_weights = vertical_weights;
         Ok(())
     }
 }
