@@ -284,6 +284,9 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
 /// `b` the first > hi (`edges`), interval m = [v_m, v_m+1] lies inside for
 /// a ≤ m ≤ b − 2 and outside for m + 1 < a or m ≥ b, so angles up to a − 2
 /// and from b + 1 on weigh 0 and angles a + 1 ..= b − 2 take `all`.
+///
+/// Only the weights inside the returned range are written (the sums read no
+/// other): those outside it are 0, and `row` keeps whatever it held there.
 fn c_band_weights(
     band: &Band,
     (a, b): (usize, usize),
@@ -305,8 +308,6 @@ fn c_band_weights(
     let g1 = g1.max(g0);
     let (w0, w1) = (local(a + 1), local(b.saturating_sub(1)));
     let (w0, w1) = if w0 < w1 { (w0, w1) } else { (g1, g1) };
-    row[..g0].fill(0.0);
-    row[g1..].fill(0.0);
     row[w0..w1].copy_from_slice(&all[w0..w1]);
     for i in (g0..w0).chain(w1..g1) {
         row[i] = clipped_c_weight(band, v, cos_at, start + i);
@@ -1278,17 +1279,25 @@ mod tests {
                 v.partition_point(|&x| x < lo),
                 v.partition_point(|&x| x <= hi),
             );
-            let mut scanned = vec![0.0; len];
+            let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            // Rows that start dirty: a weight left unwritten inside the range
+            // would show.
+            let mut scanned = vec![f64::NAN; len];
             let scanned_live =
                 c_band_weights(&band, edges, &v, &cos_at, start, whole(false), &mut scanned);
-            let mut row = vec![0.0; len];
+            let mut row = vec![f64::NAN; len];
             let live = c_band_weights(&band, edges, &v, &cos_at, start, whole(gapless), &mut row);
-            prop_assert_eq!(&scanned, &row);
+            prop_assert_eq!(bits(&scanned[live.0..live.1]), bits(&row[live.0..live.1]));
             prop_assert_eq!(scanned_live, live);
             let want: Vec<f64> =
                 (start..start + len).map(|k| clipped_c_weight(&band, &v, &cos_at, k)).collect();
-            let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            prop_assert_eq!(bits(&row), bits(&want), "band {}..{} from {}", lo, hi, start);
+            // Inside the range, the clipped loop's bits; outside, that loop
+            // gives 0 (and `row` is not read there).
+            prop_assert_eq!(
+                bits(&row[live.0..live.1]),
+                bits(&want[live.0..live.1]),
+                "band {}..{} from {}", lo, hi, start
+            );
             let nonzero: Vec<usize> = (0..len).filter(|&i| want[i] != 0.0).collect();
             let want_live = match (nonzero.first(), nonzero.last()) {
                 (Some(&a), Some(&b)) => (a, b + 1),
