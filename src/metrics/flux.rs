@@ -706,7 +706,7 @@ pub fn check_ldt_ratios(p: &Photometry) -> Vec<Warning> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::vertical::{all_weights, cos_deg};
+    use crate::model::vertical::{all_weights, chunk_cosines, cos_deg};
     use crate::model::{Isym, Ityp, LampLumens, LdtHeader, LdtLampSet};
     use crate::synth::{self, HorizontalRange, Layout};
     use proptest::prelude::*;
@@ -1262,13 +1262,8 @@ mod tests {
             let start = start_pick as usize % nv;
             let len = CHUNK.min(nv - start);
             let cos_at = |k: usize| cos_deg(v[k].clamp(0.0, 180.0));
-            // As `integrate` lays them out: cosines[i] is angle start − 1 + i.
-            let cosines: Vec<f64> = (0..len + 2)
-                .map(|i| {
-                    let k = (start + i).checked_sub(1);
-                    k.filter(|&k| k < nv).map_or(0.0, cos_at)
-                })
-                .collect();
+            // cosines[i] is angle start − 1 + i.
+            let cosines = chunk_cosines(&v, start, len);
             let mut all = vec![0.0; len];
             let all_live = all_weights(&cosines, start, nv, &mut all);
             // The range of the whole sphere's weights, when no zero is inside

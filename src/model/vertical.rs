@@ -267,6 +267,21 @@ fn cos_deg_clamped_into(angles: &[f64], out: &mut [f64]) {
     }
 }
 
+/// The cosines of the angles `start − 1 ..= start + len` of `v` (clamped
+/// into [0, 180]; 0 past either end), laid out as [`all_weights`] reads
+/// them: how the flux laid them out per chunk before they were kept, the
+/// reference its tests compare with.
+#[cfg(test)]
+pub(crate) fn chunk_cosines(v: &[f64], start: usize, len: usize) -> Vec<f64> {
+    (0..len + 2)
+        .map(|i| {
+            let k = (start + i).checked_sub(1);
+            k.filter(|&k| k < v.len())
+                .map_or(0.0, |k| cos_deg(v[k].clamp(0.0, 180.0)))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -319,12 +334,7 @@ mod tests {
         let mut start = 0;
         while start < nv {
             let len = len.min(nv - start);
-            let cosines: Vec<f64> = (0..len + 2)
-                .map(|i| {
-                    let k = (start + i).checked_sub(1);
-                    k.filter(|&k| k < nv).map_or(0.0, cos_at)
-                })
-                .collect();
+            let cosines = chunk_cosines(v, start, len);
             let mut want = vec![0.0; len];
             let want_live = all_weights(&cosines, start, nv, &mut want);
             let span = w.span(start, len);
