@@ -864,6 +864,43 @@ mod tests {
         }
     }
 
+    /// The flux weights made with the photometry follow a replaced table:
+    /// its new vertical grid, and its new type.
+    #[test]
+    fn a_replaced_table_brings_its_own_flux_weights() {
+        let table = |p: &Photometry| CandelaTable {
+            photometric_type: p.photometric_type(),
+            vertical_angles: p.vertical_angles().to_vec(),
+            horizontal_angles: p.horizontal_angles().to_vec(),
+            values: p.values().to_vec(),
+        };
+        // γ 0–90 every 5° replaced by γ 0–180 every 10° (1000 lm either way,
+        // exactly: I is linear in cos γ).
+        let iso = crate::synth::isotropic(1000.0, 10.0).unwrap();
+        let mut p = crate::synth::lambertian(1000.0, 5.0).unwrap();
+        p.replace_table(table(&iso)).unwrap();
+        let fresh = crate::metrics::total_lumens(&iso);
+        assert_eq!(crate::metrics::total_lumens(&p).to_bits(), fresh.to_bits());
+        assert!((fresh - 1000.0).abs() < 1e-9);
+        let split = crate::metrics::flux_split(&p);
+        assert!((split.downward_lumens - 500.0).abs() < 1e-9);
+        // The same values as type B (V −90–90): no type C weights, and the
+        // flux of a fresh type B photometry.
+        let as_b = CandelaTable {
+            photometric_type: PhotometricType::B,
+            vertical_angles: (0..19).map(|k| -90.0 + 10.0 * f64::from(k)).collect(),
+            ..table(&iso)
+        };
+        let b = Photometry::new(as_b.clone(), p.header().clone()).unwrap();
+        p.replace_table(as_b).unwrap();
+        assert_eq!(
+            crate::metrics::total_lumens(&p).to_bits(),
+            crate::metrics::total_lumens(&b).to_bits()
+        );
+        // I over V −90–90 and every H: half the sphere, 500 lm.
+        assert!((crate::metrics::total_lumens(&p) - 500.0).abs() < 1e-6);
+    }
+
     fn ies_header(version: IesVersion) -> IesHeader {
         IesHeader {
             version,
