@@ -396,15 +396,20 @@ pub const fn is_separator(b: u8) -> bool {
 
 /// [`is_separator`] of every byte: one load instead of a chain of compares
 /// in the table loops, where it is asked twice a value.
-static SEPARATORS: [bool; 256] = {
+static SEPARATORS: [bool; 256] = byte_set(b" \t\r\n,\x0b\x0c");
+
+/// A 256-entry membership table of `members`, for the table loops' byte
+/// classes (kept in `static`s: a `const` table is copied per use in debug
+/// builds).
+pub(crate) const fn byte_set(members: &[u8]) -> [bool; 256] {
     let mut table = [false; 256];
-    let mut b = 0;
-    while b < 256 {
-        table[b] = matches!(b as u8, b' ' | b'\t' | b'\r' | b'\n' | b',' | 0x0b | 0x0c);
-        b += 1;
+    let mut i = 0;
+    while i < members.len() {
+        table[members[i] as usize] = true;
+        i += 1;
     }
     table
-};
+}
 
 /// How many `newline` bytes `span` holds (saturated to `u32`) and where the
 /// last one is; `None` when it holds none. What the table loops' bulk line
@@ -958,6 +963,14 @@ mod tests {
             return Err(format!("at {:?} vs {:?}", at(&filled), at(&stepped)));
         }
         Ok(())
+    }
+
+    #[test]
+    fn separators_are_ascii_whitespace_and_the_comma() {
+        for b in 0..=255u8 {
+            let want = matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b',' | 0x0b | 0x0c);
+            assert_eq!(is_separator(b), want, "{b:#04x}");
+        }
     }
 
     #[test]

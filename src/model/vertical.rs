@@ -105,7 +105,7 @@ impl std::fmt::Debug for VerticalWeights {
     }
 }
 
-/// The type C vertical weights of [`Band::ALL`] for the angles
+/// The type C vertical weights of the whole sphere for the angles
 /// `start..start + row.len()` of `nv`, from their cosines (`cosines[i]` is
 /// the cosine of angle `start − 1 + i`), and the range of non-zero weights:
 /// what the general loop of the flux integral computes for the whole sphere,

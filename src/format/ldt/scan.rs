@@ -310,15 +310,7 @@ fn is_space(b: u8) -> bool {
 
 /// [`is_space`] of every byte: one load instead of a chain of compares in
 /// the intensity loop, where it is asked twice a value.
-static SPACES: [bool; 256] = {
-    let mut table = [false; 256];
-    let mut b = 0;
-    while b < 256 {
-        table[b] = matches!(b as u8, b' ' | b'\t' | b'\r' | b'\n' | 0x0b | 0x0c);
-        b += 1;
-    }
-    table
-};
+static SPACES: [bool; 256] = crate::format::lex::byte_set(b" \t\r\n\x0b\x0c");
 
 /// Why a token is not a number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -536,6 +528,14 @@ fn non_number(token: &[u8]) -> NumberError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn spaces_are_ascii_whitespace() {
+        for b in 0..=255u8 {
+            let want = matches!(b, b' ' | b'\t' | b'\r' | b'\n' | 0x0b | 0x0c);
+            assert_eq!(is_space(b), want, "{b:#04x}");
+        }
+    }
 
     fn num(s: &str) -> Result<f64, NumberError> {
         parse_number(s.as_bytes())
