@@ -236,42 +236,87 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
             }
             *live = if lo < hi { (lo, hi) } else { (0, 0) };
         }
-        for j in 0..h.len() {
-            let w = horizontal_weight(ty, sym, h, j);
-            if w == 0.0 {
-                continue;
-            }
-            let plane = &values[j * nv + start..j * nv + start + len];
+        // The angles some band reads in this chunk.
+        let (lo, hi) = live
+            .iter()
+            .filter(|(lo, hi)| lo < hi)
+            .fold((len, 0), |(a, b), &(lo, hi)| (a.min(lo), b.max(hi)));
+        if lo < hi {
+            // Several planes are first weighted into one column,
+            // Σⱼ wⱼ·max(Iⱼₖ, 0) at each angle k, so that each band then costs
+            // its own width once, not once per plane. One plane (a
+            // rotational table) is read as it is stored.
+            let mut column = [0.0f64; CHUNK];
+            let (column, w) = if h.len() == 1 {
+                let plane = &values[start..start + len];
+                (Source::Plane(plane, scale), horizontal_weight(ty, sym, h, 0))
+            } else {
+                let sum = &mut column[lo..hi];
+                for j in 0..h.len() {
+                    let w = horizontal_weight(ty, sym, h, j);
+                    if w == 0.0 {
+                        continue;
+                    }
+                    let plane = &values[j * nv + start + lo..j * nv + start + hi];
+                    for (c, &i) in sum.iter_mut().zip(plane) {
+                        *c += w * (i * scale).max(0.0);
+                    }
+                }
+                (Source::Column(&column[..len]), 1.0)
+            };
             for z in 0..Z {
                 let (lo, hi) = live[z];
                 if lo == hi {
                     continue;
                 }
-                let plane = &plane[lo..hi];
                 let e = if from_all[z] {
                     &whole.weights[lo..hi]
                 } else {
                     &weights[z][lo..hi]
                 };
-                // Four accumulators: the sum is latency-bound otherwise.
-                let mut acc = [0.0f64; 4];
-                let mut pc = plane.chunks_exact(4);
-                let mut ec = e.chunks_exact(4);
-                for (pv, ev) in (&mut pc).zip(&mut ec) {
-                    for l in 0..4 {
-                        acc[l] += (pv[l] * scale).max(0.0) * ev[l];
-                    }
-                }
-                let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                for (pv, ev) in pc.remainder().iter().zip(ec.remainder()) {
-                    s += (pv * scale).max(0.0) * ev;
-                }
-                total[z] += w * s;
+                total[z] += w * column.dot(lo..hi, e);
             }
         }
         start += len;
     }
     total
+}
+
+/// What a chunk's band sums read: one stored plane (with the candela
+/// scale, negative values read as 0), or the column of planes already
+/// weighted and clipped.
+enum Source<'a> {
+    Plane(&'a [f64], f64),
+    Column(&'a [f64]),
+}
+
+impl Source<'_> {
+    /// Σₖ eₖ·xₖ over `range` of the source, with `e` the weights there.
+    #[inline(always)]
+    fn dot(&self, range: std::ops::Range<usize>, e: &[f64]) -> f64 {
+        match *self {
+            Source::Plane(plane, scale) => dot4(&plane[range], e, |i| (i * scale).max(0.0)),
+            Source::Column(column) => dot4(&column[range], e, |c| c),
+        }
+    }
+}
+
+/// Σₖ f(xₖ)·eₖ in four accumulators (the sum is latency-bound otherwise).
+#[inline(always)]
+fn dot4(x: &[f64], e: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let mut xc = x.chunks_exact(4);
+    let mut ec = e.chunks_exact(4);
+    for (xv, ev) in (&mut xc).zip(&mut ec) {
+        for l in 0..4 {
+            acc[l] += f(xv[l]) * ev[l];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, e) in xc.remainder().iter().zip(ec.remainder()) {
+        s += f(*x) * e;
+    }
+    s
 }
 
 /// The type C weights of `band` for the angles `start..start + row.len()`
