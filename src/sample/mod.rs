@@ -504,21 +504,52 @@ impl Expansion {
     }
 }
 
-/// Σⱼ column[j]·w[j] for each column of the `a`-major `values`, in order:
-/// each sum added as `Sum` adds (in order, from -0.0), so the same bits, but
-/// four columns at a time, so that four addition chains overlap.
-fn column_sums<'v>(values: &'v [f64], w: &'v [f64]) -> impl Iterator<Item = f64> + 'v {
-    let n = w.len().max(1);
-    values.chunks(4 * n).flat_map(move |group| {
-        let mut sums = [-0.0f64; 4];
-        let columns = group.len() / n;
-        for (j, wj) in w.iter().enumerate() {
-            for (c, sum) in sums.iter_mut().enumerate().take(columns) {
-                *sum += group[c * n + j] * wj;
-            }
+/// Σₖ term(k) for k < n: four partial sums over k mod 4, added as
+/// (s₀ + s₁) + (s₂ + s₃), then the last n mod 4 terms in order. The one
+/// order of every column sum of the full table's flux, so that the sampler
+/// and [`Sampler::interpolant_flux_of`] agree to the bit; four chains of
+/// additions overlap instead of waiting on one.
+#[inline(always)]
+fn sum4(n: usize, term: impl Fn(usize) -> f64) -> f64 {
+    let body = n - n % 4;
+    let mut acc = [0.0f64; 4];
+    let mut k = 0;
+    while k < body {
+        for (l, acc) in acc.iter_mut().enumerate() {
+            *acc += term(k + l);
         }
-        sums.into_iter().take(columns)
-    })
+        k += 4;
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for k in body..n {
+        s += term(k);
+    }
+    s
+}
+
+/// [`sum4`] of f(xₖ)·wₖ over two slices of one length, written over
+/// chunks of four so that the loop has no bounds checks and vectorises.
+#[inline(always)]
+fn dot4(x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (mut xc, mut wc) = (x.chunks_exact(4), w.chunks_exact(4));
+    for (xv, wv) in (&mut xc).zip(&mut wc) {
+        for l in 0..4 {
+            acc[l] += f(xv[l]) * wv[l];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, w) in xc.remainder().iter().zip(wc.remainder()) {
+        s += f(*x) * w;
+    }
+    s
+}
+
+/// Σⱼ column[j]·w[j] for each column of the `a`-major `values`, by [`sum4`].
+fn column_sums<'v>(values: &'v [f64], w: &'v [f64]) -> impl Iterator<Item = f64> + 'v {
+    values
+        .chunks_exact(w.len().max(1))
+        .map(move |col| dot4(col, w, |v| v))
 }
 
 /// The full table's value at the nodes from `sa` (plane) and `sb` (angle),
@@ -590,32 +621,18 @@ impl Sampler {
         // make up to five of each) has the same values, so the same sum.
         let mut copies: Vec<Option<f64>> = vec![None; p.horizontal_angles().len()];
         let plain = |s: &Src| s.i0 == s.i1 && s.t.to_bits() == 0;
-        if x.b_src.iter().all(|(_, sb)| plain(sb)) {
-            // At plain nodes `expanded` reads one stored value c: (1 − 0)·c
-            // + 0·c is c for every finite c (a zero keeps its sign), so it
-            // returns c.max(0.0) and a stored plane's sum is a dot product.
-            // Four planes at a time: each sum is still the same terms added
-            // in order (the same bits, from -0.0 as `Sum` starts), but the
-            // four chains overlap instead of waiting on one addition each.
-            let mut seen = vec![false; copies.len()];
-            let mut planes: Vec<usize> = Vec::new();
-            for (_, sa) in &x.a_src {
-                if plain(sa) && !std::mem::replace(&mut seen[sa.i0], true) {
-                    planes.push(sa.i0);
-                }
-            }
-            for group in planes.chunks(4) {
-                let mut sums = [-0.0f64; 4];
-                for ((_, sb), w) in x.b_src.iter().zip(&wb) {
-                    for (sum, &h) in sums.iter_mut().zip(group) {
-                        *sum += cd(h, sb.i0).max(0.0) * w;
-                    }
-                }
-                for (&h, sum) in group.iter().zip(sums) {
-                    copies[h] = Some(sum);
-                }
-            }
-        }
+        // At plain nodes `expanded` reads one stored value c: (1 − 0)·c + 0·c
+        // is c for every finite c ≥ 0 (a zero's sign aside, which no sum from
+        // +0 keeps), and 0 for an infinite one. When the γ nodes are stored angles in order, a plane's
+        // nodes are one run of its values.
+        let nv = p.vertical_angles().len();
+        let b0 = x.b_src.first().map_or(0, |(_, sb)| sb.i0);
+        let run = x
+            .b_src
+            .iter()
+            .enumerate()
+            .all(|(k, (_, sb))| plain(sb) && sb.i0 == b0 + k);
+        let (values, scale) = (p.values(), p.candela_scale());
         x.a_src
             .iter()
             .zip(&wa)
@@ -623,12 +640,15 @@ impl Sampler {
                 let plain = plain(sa);
                 let known = if plain { copies[sa.i0] } else { None };
                 let sum = known.unwrap_or_else(|| {
-                    let sum = x
-                        .b_src
-                        .iter()
-                        .zip(&wb)
-                        .map(|((_, sb), w)| expanded(&cd, sa, sb) * w)
-                        .sum::<f64>();
+                    let sum = if plain && run {
+                        let plane = &values[sa.i0 * nv + b0..][..wb.len()];
+                        dot4(plane, &wb, |v| {
+                            let c = (v * scale).max(0.0);
+                            if c.is_finite() { c } else { 0.0 }
+                        })
+                    } else {
+                        sum4(wb.len(), |k| expanded(&cd, sa, &x.b_src[k].1) * wb[k])
+                    };
                     if plain {
                         copies[sa.i0] = Some(sum);
                     }

@@ -751,6 +751,22 @@ fn interpolant_flux_of_keeps_the_samplers_bits_on_signed_zeros() {
     }
 }
 
+/// Stored γ below 0° and above 180° are not directions: the full table's γ
+/// nodes start at a later stored angle (a run that does not start at the
+/// first value), and the check still gives the sampler's bits and the flux
+/// of the same table stored from 0° to 180°.
+#[test]
+fn interpolant_flux_of_skips_the_angles_outside_0_to_180() {
+    let planes = vec![0.0, 90.0, 180.0, 270.0, 360.0];
+    let f = |c: f64, g: f64| 100.0 + c + 3.0 * g;
+    let wide = type_c(planes.clone(), range(-20.0, 200.0, 23), f);
+    let inside = type_c(planes, range(0.0, 180.0, 19), f);
+    let want = Sampler::new(&wide).total_lumens_interpolant();
+    assert_eq!(Sampler::interpolant_flux_of(&wide).to_bits(), want.to_bits());
+    let same = Sampler::interpolant_flux_of(&inside);
+    assert!((want - same).abs() <= 1e-12 * same, "{want} vs {same}");
+}
+
 proptest! {
     /// The readers' coarse-grid check sums the same values in the same order
     /// as the sampler: the same flux, bit for bit, in every layout and type.
@@ -760,10 +776,11 @@ proptest! {
         prop_assert_eq!(Sampler::interpolant_flux_of(&p).to_bits(), want.to_bits());
     }
 
-    /// Four columns at a time give each column's `Sum` bit for bit (zeros
-    /// of either sign included, and a last group of 1 to 3 columns).
+    /// Each column's sum is four partial sums over k mod 4, joined as
+    /// (s₀ + s₁) + (s₂ + s₃), then the rest in order, bit for bit (zeros of
+    /// either sign included, and columns of 1 to 3 values).
     #[test]
-    fn column_sums_are_the_plain_sums(
+    fn column_sums_are_four_partial_sums(
         (w, values) in (1usize..40, 1usize..11).prop_flat_map(|(nb, na)| {
             let value = prop_oneof![Just(0.0f64), Just(-0.0f64), -1e3f64..1e6];
             (
@@ -772,9 +789,16 @@ proptest! {
             )
         }),
     ) {
+        let n = w.len();
         let want: Vec<u64> = values
-            .chunks_exact(w.len())
-            .map(|col| col.iter().zip(&w).map(|(v, w)| v * w).sum::<f64>().to_bits())
+            .chunks_exact(n)
+            .map(|col| {
+                let terms: Vec<f64> = col.iter().zip(&w).map(|(v, w)| v * w).collect();
+                let body = n - n % 4;
+                let part = |l: usize| terms[..body].iter().skip(l).step_by(4).fold(0.0, |s, t| s + t);
+                let head = (part(0) + part(1)) + (part(2) + part(3));
+                terms[body..].iter().fold(head, |s, t| s + t).to_bits()
+            })
             .collect();
         let got: Vec<u64> = column_sums(&values, &w).map(f64::to_bits).collect();
         prop_assert_eq!(got, want);
