@@ -194,13 +194,20 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         // The index range of non-zero weights per band, so that narrow zones
         // cost only their own width.
         let mut live = [(0usize, 0usize); Z];
+        // Bands whose weights in this chunk are the whole sphere's (no edge
+        // of theirs falls in it): they read those, not a row of their own.
+        let mut reads_whole = from_all;
         let whole = if ty == PhotometricType::C {
             zonal.span(start, len)
         } else {
             Span::default()
         };
-        for (((row, band), live), &edges) in
-            weights.iter_mut().zip(bands).zip(&mut live).zip(&edges)
+        for ((((row, band), live), &edges), reads_whole) in weights
+            .iter_mut()
+            .zip(bands)
+            .zip(&mut live)
+            .zip(&edges)
+            .zip(&mut reads_whole)
         {
             if ty == PhotometricType::C {
                 // Every band takes the whole sphere's weights where it holds
@@ -208,7 +215,13 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                 *live = if band.is_all() {
                     whole.live
                 } else {
-                    c_band_weights(band, edges, v, &cos_at, start, whole, &mut row[..len])
+                    match c_band_weights(band, edges, v, &cos_at, start, whole, &mut row[..len]) {
+                        ChunkWeights::Row(live) => live,
+                        ChunkWeights::Whole(live) => {
+                            *reads_whole = true;
+                            live
+                        }
+                    }
                 };
                 continue;
             }
@@ -236,21 +249,37 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
             }
             *live = if lo < hi { (lo, hi) } else { (0, 0) };
         }
-        // The angles some band reads in this chunk.
-        let (lo, hi) = live
-            .iter()
-            .filter(|(lo, hi)| lo < hi)
-            .fold((len, 0), |(a, b), &(lo, hi)| (a.min(lo), b.max(hi)));
-        if lo < hi {
-            // Several planes are first weighted into one column,
-            // Σⱼ wⱼ·max(Iⱼₖ, 0) at each angle k, so that each band then costs
-            // its own width once, not once per plane. One plane (a
-            // rotational table) is read as it is stored.
-            let mut column = [0.0f64; CHUNK];
-            let (column, w) = if h.len() == 1 {
-                let plane = &values[start..start + len];
-                (Source::Plane(plane, scale), horizontal_weight(ty, sym, h, 0))
+        // Band z's weights in this chunk, over the range it reads.
+        let band_weights = |z: usize| {
+            let (lo, hi) = live[z];
+            let e = if reads_whole[z] {
+                &whole.weights[lo..hi]
             } else {
+                &weights[z][lo..hi]
+            };
+            (lo..hi, e)
+        };
+        if h.len() == 1 {
+            // One plane (a rotational table) is read as it is stored.
+            let w = horizontal_weight(ty, sym, h, 0);
+            let plane = &values[start..start + len];
+            for (z, total) in total.iter_mut().enumerate() {
+                let (range, e) = band_weights(z);
+                if !range.is_empty() {
+                    *total += w * dot4(&plane[range], e, |i| (i * scale).max(0.0));
+                }
+            }
+        } else {
+            // Several planes are first weighted into one column,
+            // Σⱼ wⱼ·max(Iⱼₖ, 0) at each angle k of the range some band reads,
+            // so that each band then costs its own width once, not once per
+            // plane.
+            let (lo, hi) = live
+                .iter()
+                .filter(|(lo, hi)| lo < hi)
+                .fold((len, 0), |(a, b), &(lo, hi)| (a.min(lo), b.max(hi)));
+            if lo < hi {
+                let mut column = [0.0f64; CHUNK];
                 let sum = &mut column[lo..hi];
                 for j in 0..h.len() {
                     let w = horizontal_weight(ty, sym, h, j);
@@ -262,43 +291,17 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
                         *c += w * (i * scale).max(0.0);
                     }
                 }
-                (Source::Column(&column[..len]), 1.0)
-            };
-            for z in 0..Z {
-                let (lo, hi) = live[z];
-                if lo == hi {
-                    continue;
+                for (z, total) in total.iter_mut().enumerate() {
+                    let (range, e) = band_weights(z);
+                    if !range.is_empty() {
+                        *total += dot4(&column[range], e, |c| c);
+                    }
                 }
-                let e = if from_all[z] {
-                    &whole.weights[lo..hi]
-                } else {
-                    &weights[z][lo..hi]
-                };
-                total[z] += w * column.dot(lo..hi, e);
             }
         }
         start += len;
     }
     total
-}
-
-/// What a chunk's band sums read: one stored plane (with the candela
-/// scale, negative values read as 0), or the column of planes already
-/// weighted and clipped.
-enum Source<'a> {
-    Plane(&'a [f64], f64),
-    Column(&'a [f64]),
-}
-
-impl Source<'_> {
-    /// Σₖ eₖ·xₖ over `range` of the source, with `e` the weights there.
-    #[inline(always)]
-    fn dot(&self, range: std::ops::Range<usize>, e: &[f64]) -> f64 {
-        match *self {
-            Source::Plane(plane, scale) => dot4(&plane[range], e, |i| (i * scale).max(0.0)),
-            Source::Column(column) => dot4(&column[range], e, |c| c),
-        }
-    }
 }
 
 /// Σₖ f(xₖ)·eₖ in four accumulators (the sum is latency-bound otherwise).
@@ -332,6 +335,8 @@ fn dot4(x: &[f64], e: &[f64], f: impl Fn(f64) -> f64) -> f64 {
 ///
 /// Only the weights inside the returned range are written (the sums read no
 /// other): those outside it are 0, and `row` keeps whatever it held there.
+/// When neither edge falls in the chunk, nothing is written: the band's
+/// weights there are the whole sphere's, and [`ChunkWeights::Whole`] says so.
 fn c_band_weights(
     band: &Band,
     (a, b): (usize, usize),
@@ -340,7 +345,7 @@ fn c_band_weights(
     start: usize,
     whole: Span<'_>,
     row: &mut [f64],
-) -> (usize, usize) {
+) -> ChunkWeights {
     let all = whole.weights;
     let len = row.len();
     // Angle k as an index into the chunk, clamped to it.
@@ -353,6 +358,17 @@ fn c_band_weights(
     let g1 = g1.max(g0);
     let (w0, w1) = (local(a + 1), local(b.saturating_sub(1)));
     let (w0, w1) = if w0 < w1 { (w0, w1) } else { (g1, g1) };
+    if g0 == w0 && w1 == g1 {
+        // No clipped angle here: the whole sphere's weights on w0..w1, 0
+        // outside.
+        return ChunkWeights::Whole(if whole.gapless {
+            let (lo, hi) = whole.live;
+            let (i0, i1) = (lo.max(w0), hi.min(w1));
+            if i0 < i1 { (i0, i1) } else { (0, 0) }
+        } else {
+            nonzero_range(&all[w0..w1], w0)
+        });
+    }
     row[w0..w1].copy_from_slice(&all[w0..w1]);
     for i in (g0..w0).chain(w1..g1) {
         row[i] = clipped_c_weight(band, v, cos_at, start + i);
@@ -372,17 +388,32 @@ fn c_band_weights(
             .find(|&i| row[i] != 0.0)
             .or((i0 < i1).then(|| i1 - 1))
             .or_else(|| (g0..w0).rev().find(|&i| row[i] != 0.0));
-        return match (first, last) {
+        return ChunkWeights::Row(match (first, last) {
             (Some(first), Some(last)) => (first, last + 1),
             _ => (0, 0),
-        };
+        });
     }
-    let span = &row[g0..g1];
+    ChunkWeights::Row(nonzero_range(&row[g0..g1], g0))
+}
+
+/// Where a band's weights for one chunk are, with the range of the non-zero
+/// ones (indices into the chunk; (0, 0) when none is).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ChunkWeights {
+    /// In the band's own row.
+    Row((usize, usize)),
+    /// The whole sphere's weights (the row is not written).
+    Whole((usize, usize)),
+}
+
+/// The range of the non-zero entries of `span`, offset by `at`; (0, 0) when
+/// none is.
+fn nonzero_range(span: &[f64], at: usize) -> (usize, usize) {
     match (
         span.iter().position(|&e| e != 0.0),
         span.iter().rposition(|&e| e != 0.0),
     ) {
-        (Some(lo), Some(hi)) => (g0 + lo, g0 + hi + 1),
+        (Some(lo), Some(hi)) => (at + lo, at + hi + 1),
         _ => (0, 0),
     }
 }
@@ -1276,6 +1307,91 @@ mod tests {
         (vv, hh, out)
     }
 
+    /// A band's type C weights by edges (`c_band_weights`) are the bits of
+    /// the general clipped loop for every angle of the chunk from `start`.
+    fn check_band_weights(v: &[f64], lo: f64, hi: f64, start: usize) -> Result<(), TestCaseError> {
+        let nv = v.len();
+        let band = Band::new(lo, hi);
+        let start = start % nv;
+        let len = CHUNK.min(nv - start);
+        let cos_at = |k: usize| cos_deg(v[k].clamp(0.0, 180.0));
+        // cosines[i] is angle start − 1 + i.
+        let cosines = chunk_cosines(&v, start, len);
+        let mut all = vec![0.0; len];
+        let all_live = all_weights(&cosines, start, nv, &mut all);
+        // The range of the whole sphere's weights, when no zero is inside
+        // it (the short cut), and not given (the scan).
+        let gapless = all[all_live.0..all_live.1].iter().all(|&e| e != 0.0);
+        let whole = |gapless| Span {
+            weights: &all,
+            live: all_live,
+            gapless,
+        };
+        let edges = (
+            v.partition_point(|&x| x < lo),
+            v.partition_point(|&x| x <= hi),
+        );
+        let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        // Rows that start dirty: a weight left unwritten inside the range
+        // would show.
+        // A chunk that reads the whole sphere's weights leaves its row
+        // as it was and takes them instead.
+        let resolve =
+            |found: ChunkWeights, row: &mut [f64]| -> Result<(usize, usize), TestCaseError> {
+                match found {
+                    ChunkWeights::Row(live) => Ok(live),
+                    ChunkWeights::Whole(live) => {
+                        prop_assert!(row.iter().all(|x| x.is_nan()), "a row written");
+                        row.copy_from_slice(&all);
+                        Ok(live)
+                    }
+                }
+            };
+        let mut scanned = vec![f64::NAN; len];
+        let found = c_band_weights(&band, edges, &v, &cos_at, start, whole(false), &mut scanned);
+        let scanned_live = resolve(found, &mut scanned)?;
+        let mut row = vec![f64::NAN; len];
+        let found = c_band_weights(&band, edges, &v, &cos_at, start, whole(gapless), &mut row);
+        let live = resolve(found, &mut row)?;
+        prop_assert_eq!(bits(&scanned[live.0..live.1]), bits(&row[live.0..live.1]));
+        prop_assert_eq!(scanned_live, live);
+        let want: Vec<f64> = (start..start + len)
+            .map(|k| clipped_c_weight(&band, &v, &cos_at, k))
+            .collect();
+        // Inside the range, the clipped loop's bits; outside, that loop
+        // gives 0 (and `row` is not read there).
+        prop_assert_eq!(
+            bits(&row[live.0..live.1]),
+            bits(&want[live.0..live.1]),
+            "band {}..{} from {}",
+            lo,
+            hi,
+            start
+        );
+        let nonzero: Vec<usize> = (0..len).filter(|&i| want[i] != 0.0).collect();
+        let want_live = match (nonzero.first(), nonzero.last()) {
+            (Some(&a), Some(&b)) => (a, b + 1),
+            _ => (0, 0),
+        };
+        prop_assert_eq!(live, want_live);
+        Ok(())
+    }
+
+    /// A chunk past the first whose first angles are below 0° (weight 0 for
+    /// the whole sphere) and that no band edge reaches: the band reads the
+    /// whole sphere's weights, from where they start.
+    #[test]
+    fn a_chunk_inside_a_band_starts_where_the_sphere_does() {
+        let v: Vec<f64> = (0..=300).map(|k| -10.0 + 0.1 * f64::from(k)).collect();
+        for (lo, hi) in [
+            (f64::NEG_INFINITY, 15.0),
+            (-30.0, 19.95),
+            (-10.0, f64::INFINITY),
+        ] {
+            check_band_weights(&v, lo, hi, 64).unwrap();
+        }
+    }
+
     proptest! {
         /// A band's type C weights by edges (`c_band_weights`) are the bits of
         /// the general clipped loop for every angle of a chunk, with band
@@ -1303,47 +1419,7 @@ mod tests {
                 end(ends.1, ends.3, ends.5, f64::INFINITY),
             );
             prop_assume!(lo < hi);
-            let band = Band::new(lo, hi);
-            let start = start_pick as usize % nv;
-            let len = CHUNK.min(nv - start);
-            let cos_at = |k: usize| cos_deg(v[k].clamp(0.0, 180.0));
-            // cosines[i] is angle start − 1 + i.
-            let cosines = chunk_cosines(&v, start, len);
-            let mut all = vec![0.0; len];
-            let all_live = all_weights(&cosines, start, nv, &mut all);
-            // The range of the whole sphere's weights, when no zero is inside
-            // it (the short cut), and not given (the scan).
-            let gapless = all[all_live.0..all_live.1].iter().all(|&e| e != 0.0);
-            let whole = |gapless| Span { weights: &all, live: all_live, gapless };
-            let edges = (
-                v.partition_point(|&x| x < lo),
-                v.partition_point(|&x| x <= hi),
-            );
-            let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            // Rows that start dirty: a weight left unwritten inside the range
-            // would show.
-            let mut scanned = vec![f64::NAN; len];
-            let scanned_live =
-                c_band_weights(&band, edges, &v, &cos_at, start, whole(false), &mut scanned);
-            let mut row = vec![f64::NAN; len];
-            let live = c_band_weights(&band, edges, &v, &cos_at, start, whole(gapless), &mut row);
-            prop_assert_eq!(bits(&scanned[live.0..live.1]), bits(&row[live.0..live.1]));
-            prop_assert_eq!(scanned_live, live);
-            let want: Vec<f64> =
-                (start..start + len).map(|k| clipped_c_weight(&band, &v, &cos_at, k)).collect();
-            // Inside the range, the clipped loop's bits; outside, that loop
-            // gives 0 (and `row` is not read there).
-            prop_assert_eq!(
-                bits(&row[live.0..live.1]),
-                bits(&want[live.0..live.1]),
-                "band {}..{} from {}", lo, hi, start
-            );
-            let nonzero: Vec<usize> = (0..len).filter(|&i| want[i] != 0.0).collect();
-            let want_live = match (nonzero.first(), nonzero.last()) {
-                (Some(&a), Some(&b)) => (a, b + 1),
-                _ => (0, 0),
-            };
-            prop_assert_eq!(live, want_live);
+            check_band_weights(&v, lo, hi, start_pick as usize % v.len())?;
         }
     }
 

@@ -762,7 +762,10 @@ fn interpolant_flux_of_skips_the_angles_outside_0_to_180() {
     let wide = type_c(planes.clone(), range(-20.0, 200.0, 23), f);
     let inside = type_c(planes, range(0.0, 180.0, 19), f);
     let want = Sampler::new(&wide).total_lumens_interpolant();
-    assert_eq!(Sampler::interpolant_flux_of(&wide).to_bits(), want.to_bits());
+    assert_eq!(
+        Sampler::interpolant_flux_of(&wide).to_bits(),
+        want.to_bits()
+    );
     let same = Sampler::interpolant_flux_of(&inside);
     assert!((want - same).abs() <= 1e-12 * same, "{want} vs {same}");
 }
