@@ -1316,7 +1316,7 @@ mod tests {
         let len = CHUNK.min(nv - start);
         let cos_at = |k: usize| cos_deg(v[k].clamp(0.0, 180.0));
         // cosines[i] is angle start − 1 + i.
-        let cosines = chunk_cosines(&v, start, len);
+        let cosines = chunk_cosines(v, start, len);
         let mut all = vec![0.0; len];
         let all_live = all_weights(&cosines, start, nv, &mut all);
         // The range of the whole sphere's weights, when no zero is inside
@@ -1348,15 +1348,15 @@ mod tests {
                 }
             };
         let mut scanned = vec![f64::NAN; len];
-        let found = c_band_weights(&band, edges, &v, &cos_at, start, whole(false), &mut scanned);
+        let found = c_band_weights(&band, edges, v, &cos_at, start, whole(false), &mut scanned);
         let scanned_live = resolve(found, &mut scanned)?;
         let mut row = vec![f64::NAN; len];
-        let found = c_band_weights(&band, edges, &v, &cos_at, start, whole(gapless), &mut row);
+        let found = c_band_weights(&band, edges, v, &cos_at, start, whole(gapless), &mut row);
         let live = resolve(found, &mut row)?;
         prop_assert_eq!(bits(&scanned[live.0..live.1]), bits(&row[live.0..live.1]));
         prop_assert_eq!(scanned_live, live);
         let want: Vec<f64> = (start..start + len)
-            .map(|k| clipped_c_weight(&band, &v, &cos_at, k))
+            .map(|k| clipped_c_weight(&band, v, &cos_at, k))
             .collect();
         // Inside the range, the clipped loop's bits; outside, that loop
         // gives 0 (and `row` is not read there).
