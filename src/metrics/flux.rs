@@ -58,7 +58,7 @@
 //! are clipped, into the stack buffer.
 
 use crate::model::CandelaTable;
-use crate::model::vertical::Span;
+use crate::model::vertical::{Span, dot4};
 use std::f64::consts::TAU;
 
 use crate::error::{Warning, WarningCode};
@@ -302,24 +302,6 @@ pub(crate) fn integrate<const Z: usize>(p: &Photometry, bands: &[Band; Z]) -> [f
         start += len;
     }
     total
-}
-
-/// Σₖ f(xₖ)·eₖ in four accumulators (the sum is latency-bound otherwise).
-#[inline(always)]
-fn dot4(x: &[f64], e: &[f64], f: impl Fn(f64) -> f64) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let mut xc = x.chunks_exact(4);
-    let mut ec = e.chunks_exact(4);
-    for (xv, ev) in (&mut xc).zip(&mut ec) {
-        for l in 0..4 {
-            acc[l] += f(xv[l]) * ev[l];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, e) in xc.remainder().iter().zip(ec.remainder()) {
-        s += f(*x) * e;
-    }
-    s
 }
 
 /// The type C weights of `band` for the angles `start..start + row.len()`

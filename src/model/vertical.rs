@@ -271,6 +271,28 @@ fn cos_deg_clamped_into(angles: &[f64], out: &mut [f64]) {
 /// into [0, 180]; 0 past either end), laid out as [`all_weights`] reads
 /// them: how the flux laid them out per chunk before they were kept, the
 /// reference its tests compare with.
+/// Σₖ f(xₖ)·wₖ over two slices of one length in four partial sums, k mod 4,
+/// added as (s₀ + s₁) + (s₂ + s₃), then the last len mod 4 terms in order:
+/// the one order of the flux sums (the zonal method's dot products and the
+/// interpolant's column sums), written over chunks of four so that the loop
+/// has no bounds checks, vectorises and is not bound by one chain of
+/// additions.
+#[inline(always)]
+pub(crate) fn dot4(x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (mut xc, mut wc) = (x.chunks_exact(4), w.chunks_exact(4));
+    for (xv, wv) in (&mut xc).zip(&mut wc) {
+        for l in 0..4 {
+            acc[l] += f(xv[l]) * wv[l];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, w) in xc.remainder().iter().zip(wc.remainder()) {
+        s += f(*x) * w;
+    }
+    s
+}
+
 #[cfg(test)]
 pub(crate) fn chunk_cosines(v: &[f64], start: usize, len: usize) -> Vec<f64> {
     (0..len + 2)

@@ -131,6 +131,7 @@ mod importance;
 mod resample;
 mod shaped;
 
+use crate::model::vertical::dot4;
 use crate::model::{PhotometricType, Photometry, Symmetry};
 pub use baked::{BakedSampler, DEFAULT_BAKED_SIZE, MAX_BAKED_SIZE};
 pub use distribution::IntensityDistribution;
@@ -523,24 +524,6 @@ fn sum4(n: usize, term: impl Fn(usize) -> f64) -> f64 {
     let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
     for k in body..n {
         s += term(k);
-    }
-    s
-}
-
-/// [`sum4`] of f(xₖ)·wₖ over two slices of one length, written over
-/// chunks of four so that the loop has no bounds checks and vectorises.
-#[inline(always)]
-fn dot4(x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let (mut xc, mut wc) = (x.chunks_exact(4), w.chunks_exact(4));
-    for (xv, wv) in (&mut xc).zip(&mut wc) {
-        for l in 0..4 {
-            acc[l] += f(xv[l]) * wv[l];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, w) in xc.remainder().iter().zip(wc.remainder()) {
-        s += f(*x) * w;
     }
     s
 }
