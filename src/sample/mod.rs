@@ -422,6 +422,50 @@ fn integration_weights(nodes: &[f64], kernel: Kernel) -> Vec<f64> {
     w
 }
 
+/// [`Sampler::interpolant_flux_of`] for a rotational type C table whose
+/// stored γ are the full table's nodes as they stand (in order, none within
+/// [`crate::model::ANGLE_TOLERANCE_DEG`] of the one before, every one in
+/// [0°, 180°] once the ends are snapped): what [`clip_nodes`] would give them,
+/// without the node lists the general path builds (most of the check's cost on
+/// a small file). The same nodes, weights and sums in the same order, so the
+/// same bits; `None` for any other table.
+fn rotational_interpolant_flux(p: &Photometry) -> Option<f64> {
+    let tol = crate::model::ANGLE_TOLERANCE_DEG;
+    let v = p.vertical_angles();
+    if p.photometric_type() != PhotometricType::C || p.horizontal_angles().len() != 1 || v.len() < 2
+    {
+        return None;
+    }
+    let mut b = Vec::with_capacity(v.len());
+    for (k, &x) in v.iter().enumerate() {
+        // In order and kept by the dedup (its test, on the stored angles).
+        if k > 0 && !(v[k - 1].total_cmp(&x).is_le() && (x - v[k - 1]).abs() >= tol) {
+            return None;
+        }
+        // Snapped to an end as `clip_nodes` does, then inside [0, 180].
+        let x = if x.abs() < tol {
+            0.0
+        } else if (x - 180.0).abs() < tol {
+            180.0
+        } else {
+            x
+        };
+        if !(0.0..=180.0).contains(&x) {
+            return None;
+        }
+        b.push(x.to_radians());
+    }
+    // The planes' axis is C 0° and 360°, both reading the one stored plane.
+    let wa = integration_weights(&[0.0f64.to_radians(), 360.0f64.to_radians()], Kernel::Flat);
+    let wb = integration_weights(&b, Kernel::Sin);
+    let scale = p.candela_scale();
+    let sum = dot4(&p.values()[..wb.len()], &wb, |v| {
+        let c = (v * scale).max(0.0);
+        if c.is_finite() { c } else { 0.0 }
+    });
+    Some(wa.iter().map(|wa| wa * sum).sum::<f64>())
+}
+
 /// The full table's axes of a photometry (degrees, with the source of each
 /// node) before any value is computed: what [`Sampler::with_interpolation`]
 /// fills in and [`Sampler::interpolant_flux_of`] sums.
@@ -593,6 +637,9 @@ impl Sampler {
     /// order (so the same bits), but no table, no maximum and no slopes are
     /// kept. What the readers' coarse-grid check needs.
     pub(crate) fn interpolant_flux_of(p: &Photometry) -> f64 {
+        if let Some(flux) = rotational_interpolant_flux(p) {
+            return flux;
+        }
         let Some(x) = Expansion::of(p) else {
             // A dark sampler's flux.
             return 0.0;

@@ -751,6 +751,47 @@ fn interpolant_flux_of_keeps_the_samplers_bits_on_signed_zeros() {
     }
 }
 
+/// Rotational tables take the check's own path when their γ are the full
+/// table's nodes (ends within the tolerance of 0° and 180° included), and
+/// the general one otherwise; both give the sampler's bits.
+#[test]
+fn rotational_interpolant_flux_keeps_the_samplers_bits() {
+    let f = |_: f64, g: f64| 500.0 * g.to_radians().cos().max(0.0) + 20.0 + g;
+    let nudged = |mut g: Vec<f64>| {
+        let n = g.len();
+        g[0] = 4e-7;
+        g[n - 1] = 180.0 - 4e-7;
+        g
+    };
+    let fast = [
+        range(0.0, 180.0, 19),
+        range(0.0, 90.0, 19),
+        range(0.0, 180.0, 181),
+        range(90.0, 180.0, 7),
+        nudged(range(0.0, 180.0, 37)),
+        vec![0.0, 0.5, 2.0, 7.5, 30.0, 65.0, 90.0],
+    ];
+    let general = [range(-20.0, 200.0, 23), range(0.0, 190.0, 20)];
+    for (gamma, takes_fast) in fast
+        .into_iter()
+        .map(|g| (g, true))
+        .chain(general.into_iter().map(|g| (g, false)))
+    {
+        let p = type_c(vec![0.0], gamma.clone(), f);
+        let want = Sampler::new(&p).total_lumens_interpolant();
+        assert_eq!(
+            rotational_interpolant_flux(&p).is_some(),
+            takes_fast,
+            "{gamma:?}"
+        );
+        assert_eq!(
+            Sampler::interpolant_flux_of(&p).to_bits(),
+            want.to_bits(),
+            "{gamma:?}"
+        );
+    }
+}
+
 /// Stored γ below 0° and above 180° are not directions: the full table's γ
 /// nodes start at a later stored angle (a run that does not start at the
 /// first value), and the check still gives the sampler's bits and the flux
