@@ -443,13 +443,7 @@ fn rotational_interpolant_flux(p: &Photometry) -> Option<f64> {
             return None;
         }
         // Snapped to an end as `clip_nodes` does, then inside [0, 180].
-        let x = if x.abs() < tol {
-            0.0
-        } else if (x - 180.0).abs() < tol {
-            180.0
-        } else {
-            x
-        };
+        let x = snapped(x, 0.0, 180.0);
         if !(0.0..=180.0).contains(&x) {
             return None;
         }
@@ -459,10 +453,7 @@ fn rotational_interpolant_flux(p: &Photometry) -> Option<f64> {
     let wa = integration_weights(&[0.0f64.to_radians(), 360.0f64.to_radians()], Kernel::Flat);
     let wb = integration_weights(&b, Kernel::Sin);
     let scale = p.candela_scale();
-    let sum = dot4(&p.values()[..wb.len()], &wb, |v| {
-        let c = (v * scale).max(0.0);
-        if c.is_finite() { c } else { 0.0 }
-    });
+    let sum = dot4(&p.values()[..wb.len()], &wb, |v| plain_candela(v, scale));
     Some(wa.iter().map(|wa| wa * sum).sum::<f64>())
 }
 
@@ -579,6 +570,14 @@ fn column_sums<'v>(values: &'v [f64], w: &'v [f64]) -> impl Iterator<Item = f64>
         .map(move |col| dot4(col, w, |v| v))
 }
 
+/// What [`expanded`] gives at a plain node (one stored value `v`, no blend):
+/// absolute candela, ≥ 0, and 0 for a value that is not finite.
+#[inline(always)]
+fn plain_candela(v: f64, scale: f64) -> f64 {
+    let c = (v * scale).max(0.0);
+    if c.is_finite() { c } else { 0.0 }
+}
+
 /// The full table's value at the nodes from `sa` (plane) and `sb` (angle),
 /// from the stored candela `cd`: finite and ≥ 0.
 #[inline(always)]
@@ -653,8 +652,8 @@ impl Sampler {
         let plain = |s: &Src| s.i0 == s.i1 && s.t.to_bits() == 0;
         // At plain nodes `expanded` reads one stored value c: (1 − 0)·c + 0·c
         // is c for every finite c ≥ 0 (a zero's sign aside, which no sum from
-        // +0 keeps), and 0 for an infinite one. When the γ nodes are stored angles in order, a plane's
-        // nodes are one run of its values.
+        // +0 keeps), and 0 for an infinite one. When the γ nodes are stored
+        // angles in order, a plane's nodes are one run of its values.
         let nv = p.vertical_angles().len();
         let b0 = x.b_src.first().map_or(0, |(_, sb)| sb.i0);
         let run = x
@@ -672,10 +671,7 @@ impl Sampler {
                 let sum = known.unwrap_or_else(|| {
                     let sum = if plain && run {
                         let plane = &values[sa.i0 * nv + b0..][..wb.len()];
-                        dot4(plane, &wb, |v| {
-                            let c = (v * scale).max(0.0);
-                            if c.is_finite() { c } else { 0.0 }
-                        })
+                        dot4(plane, &wb, |v| plain_candela(v, scale))
                     } else {
                         sum4(wb.len(), |k| expanded(&cd, sa, &x.b_src[k].1) * wb[k])
                     };
@@ -1110,6 +1106,19 @@ fn mirrored_nodes(angles: &[f64], limit: f64, spread: bool) -> Vec<(f64, Src)> {
     clip_nodes(ext, -limit, limit, spread && angles.len() == 1)
 }
 
+/// `x`, or the end `lo` or `hi` it lies within
+/// [`crate::model::ANGLE_TOLERANCE_DEG`] of.
+#[inline]
+fn snapped(x: f64, lo: f64, hi: f64) -> f64 {
+    if (x - lo).abs() < crate::model::ANGLE_TOLERANCE_DEG {
+        lo
+    } else if (x - hi).abs() < crate::model::ANGLE_TOLERANCE_DEG {
+        hi
+    } else {
+        x
+    }
+}
+
 /// Sorts nodes (keeping the first of nodes closer than [`crate::model::ANGLE_TOLERANCE_DEG`]),
 /// keeps those in [lo, hi] and adds interpolated nodes where the stored range
 /// crosses an end. A single stored angle (`constant`) spans the whole range.
@@ -1125,11 +1134,7 @@ fn clip_nodes(mut ext: Vec<(f64, usize)>, lo: f64, hi: f64, constant: bool) -> V
     }
     ext.dedup_by(|later, earlier| (later.0 - earlier.0).abs() < crate::model::ANGLE_TOLERANCE_DEG);
     for e in &mut ext {
-        if (e.0 - lo).abs() < crate::model::ANGLE_TOLERANCE_DEG {
-            e.0 = lo;
-        } else if (e.0 - hi).abs() < crate::model::ANGLE_TOLERANCE_DEG {
-            e.0 = hi;
-        }
+        e.0 = snapped(e.0, lo, hi);
     }
     let mut out = Vec::with_capacity(ext.len() + 2);
     for (k, &(x, s)) in ext.iter().enumerate() {
